@@ -23,8 +23,9 @@ EntropySwallowing::EntropySwallowing(const SphereCone& geometry, double mach, co
     : geometry_(geometry), mach_(mach), gas_(gas), p_c_(cone_pressure_ratio) {
   gas::require_valid(gas);
   gas::require_supersonic(mach, "entropy swallowing");
-  if (!(cone_shock_angle > std::asin(1.0 / mach) && cone_shock_angle < 0.5 * std::numbers::pi))
-    throw std::invalid_argument("entropy swallowing: cone shock angle outside (Mach angle, 90 deg)");
+  // A shock at the Mach angle is a Mach wave: a slender cone's (taylor_maccoll.hpp), lossless.
+  if (!(cone_shock_angle >= std::asin(1.0 / mach) && cone_shock_angle < 0.5 * std::numbers::pi))
+    throw std::invalid_argument("entropy swallowing: cone shock angle outside [Mach angle, 90 deg)");
   const double tc = geometry.half_angle, ct = std::cos(tc);
   const double c = 2.0 - ct * ct;
   const double p = 1.0 / kShapeExponent - 1.0;
@@ -33,7 +34,8 @@ EntropySwallowing::EntropySwallowing(const SphereCone& geometry, double mach, co
   p0_inf_ = gas::stagnation_pressure_ratio(mach, gas);
   t0_inf_ = gas::stagnation_temperature_ratio(mach, gas);
   p0_normal_ = gas::normal_shock(mach, gas).stagnation_pressure_ratio;
-  p0_cone_ = gas::normal_shock(mach * std::sin(cone_shock_angle), gas).stagnation_pressure_ratio;
+  const double cone_normal_mach = mach * std::sin(cone_shock_angle);
+  p0_cone_ = cone_normal_mach > 1.0 ? gas::normal_shock(cone_normal_mach, gas).stagnation_pressure_ratio : 1.0;
   const double st = std::sin(tc);
   scale_ = 3.0 / (2.0 * kBoundaryLayerEdgeStream * kBoundaryLayerEdgeStream * st * st);
   // Simpson panels of the cumulative mass-balance integral.

@@ -1,6 +1,7 @@
 #pragma once
 // Everything one trajectory needs besides the aerodynamic and atmosphere models: plain structs
 // that a JSON scenario layer (studies/) fills. SI units and radians throughout.
+#include <cstdint>
 #include <limits>
 
 #include <Eigen/Core>
@@ -42,7 +43,14 @@ struct IntegratorOptions {
   double max_step_s = 0.01;      // upper bound on the adaptive step
   double initial_step_s = 1e-4;
   double output_interval_s = 0.005;  // trajectory sampling (rows); events add a final row
+  // Budgets, so that no input makes one flight run forever (a tolerance of 1e-300, a spin of
+  // 1e6 Hz, a destabilising damping): when one runs out the flight stops with status
+  // not_converged and the reason. Defaults never bite a sane flight (the paper's take ~10^4
+  // steps and ~1 s): max_steps 0 means 10^6 + 100 max_time_s / max_step_s.
+  std::uint64_t max_steps = 0;
+  double max_wall_time_s = 600.0;  // wall-clock seconds of integration (machine dependent)
 };
+
 
 struct FlightConfig {
   MassProperties mass;

@@ -1,6 +1,7 @@
 #include "engine/flight/fly.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -8,9 +9,9 @@
 #include <limits>
 #include <string>
 
-#include <boost/math/tools/roots.hpp>
 #include <boost/numeric/odeint.hpp>
 
+#include "engine/core/root.hpp"
 #include "engine/core/units.hpp"
 #include "engine/flight/resonance_metrics.hpp"
 #include "engine/flight/roll_balance.hpp"
@@ -143,7 +144,36 @@ std::string flight_message(const FlightResult& out, const std::string& error) {
   return msg;
 }
 
+// 600, 0.05, 1e-09: a budget as the user wrote it.
+std::string short_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+// Thrown inside fly() when the state or a row stops being finite.
+struct NonFinite {};
+
+bool finite_state(const State& x) {
+  return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
+}
+
+// Every number a trajectory row reports (the CSV columns) is finite.
+bool finite_row(const TrajectoryRow& r) {
+  const double values[] = {r.time_s, r.altitude_m, r.downrange_m, r.speed_m_s, r.flight_path_angle, r.mach,
+                           r.dynamic_pressure_Pa, r.alpha_total, r.roll_orientation, r.body_rates.x(),
+                           r.body_rates.y(), r.body_rates.z(), r.omega_n, r.critical_spin, r.spin_over_omega_n,
+                           r.spin_over_critical, r.cant, r.cant_command, r.spin_command, r.fin_roll_coefficient,
+                           r.fin_normal_force_N};
+  return std::all_of(std::begin(values), std::end(values), [](double v) { return std::isfinite(v); });
+}
+
 }  // namespace
+
+std::uint64_t step_budget(const IntegratorOptions& io, double max_time_s) {
+  if (io.max_steps > 0) return io.max_steps;
+  return static_cast<std::uint64_t>(std::min(1e6 + 100.0 * max_time_s / io.max_step_s, 1e15));
+}
 
 FlightResult fly(const FlightConfig& cfg, const AeroModel& aero, const Atmosphere& atmosphere,
                  const FlightProgress& progress) {
@@ -173,15 +203,37 @@ FlightResult fly(const FlightConfig& cfg, const AeroModel& aero, const Atmospher
 
   if (io.output_interval_s > 0.0 && t_end > 0.0)
     out.rows.reserve(static_cast<std::size_t>(std::min(t_end / io.output_interval_s, 1e7)) + 2);
+  const std::uint64_t max_steps = step_budget(io, t_end);
+  const auto wall_start = std::chrono::steady_clock::now();
+  // Stops the flight where it is (the rows so far are kept, plus one at the current time).
+  auto stop_early = [&](Termination reason, const std::string& text) {
+    why = reason;
+    out.message = text + " at t = " + fixed(stepper.current_time(), 3) + " s of " + fixed(t_end, 3) + " s";
+    if (reason != Termination::non_finite_state && out.rows.back().time_s < stepper.current_time())
+      out.rows.push_back(make_row(dyn, stepper.current_state(), stepper.current_time()));
+  };
   try {
     EventValues g_old = events(dyn, x);
     out.rows.push_back(make_row(dyn, x, 0.0));
+    if (!finite_row(out.rows.back())) throw NonFinite{};
     next_sample = 1;
     stepper.initialize(x, 0.0, std::min(io.initial_step_s, io.max_step_s));
     bool done = t_end <= 0.0;
     while (!done) {
+      if (static_cast<std::uint64_t>(out.steps) >= max_steps) {
+        stop_early(Termination::step_budget, "the step budget of " + std::to_string(max_steps) +
+                                                 " steps (integrator.max_steps) ran out");
+        break;
+      }
+      if (out.steps % 256 == 0 &&
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count() > io.max_wall_time_s) {
+        stop_early(Termination::wall_time_budget, "the wall-time budget of " + short_number(io.max_wall_time_s) +
+                                                      " s (integrator.max_wall_time_s) ran out");
+        break;
+      }
       const auto [t0, t1] = stepper.do_step(system);
       ++out.steps;
+      if (!finite_state(stepper.current_state())) throw NonFinite{};
       if (progress) progress(t1);
       const EventValues g_new = events(dyn, stepper.current_state());
       // Earliest sign change among the events inside [t0, t1].
@@ -193,11 +245,9 @@ FlightResult fly(const FlightConfig& cfg, const AeroModel& aero, const Atmospher
             stepper.calc_state(t, xe);
             return component(events(dyn, xe), i);
           };
-          std::uintmax_t iters = 60;
-          const auto tol = boost::math::tools::eps_tolerance<double>(48);
-          const auto root = boost::math::tools::toms748_solve(f, t0, t1, component(g_old, i),
-                                                              component(g_new, i), tol, iters);
-          const double te = 0.5 * (root.first + root.second);
+          // The step's end is the event time should the search fail (the state there is finite).
+          const Root root = bracketed_root(f, t0, t1, component(g_old, i), component(g_new, i), 48, 60);
+          const double te = std::isnan(root.x) ? t1 : root.x;
           if (te < t_event) {
             t_event = te;
             why = i == 0 ? (cfg.stop.altitude_floor_m > 0.0 ? Termination::altitude_floor
@@ -221,8 +271,15 @@ FlightResult fly(const FlightConfig& cfg, const AeroModel& aero, const Atmospher
         if (out.rows.empty() || out.rows.back().time_s < t_stop)
           out.rows.push_back(make_row(dyn, xs, t_stop));
       }
+      if (!finite_row(out.rows.back())) throw NonFinite{};
       g_old = g_new;
     }
+  } catch (const NonFinite&) {
+    // The rows so far are finite; the one that was not is dropped.
+    while (!out.rows.empty() && !finite_row(out.rows.back())) out.rows.pop_back();
+    why = Termination::non_finite_state;
+    out.message = "the state became non-finite (an input beyond double range or a diverging model) after t = " +
+                  fixed(out.rows.empty() ? 0.0 : out.rows.back().time_s, 3) + " s";
   } catch (const odeint::step_adjustment_error& e) {
     why = Termination::integrator_failure;
     out.message = e.what();
@@ -252,7 +309,9 @@ FlightResult fly(const FlightConfig& cfg, const AeroModel& aero, const Atmospher
   if (why == Termination::alpha_limit) out.summary.alpha_divergence = true;
 
   out.status = rows_status(out.rows);
-  if (why == Termination::integrator_failure) out.status = Status::not_converged;
+  if (why == Termination::integrator_failure || why == Termination::step_budget ||
+      why == Termination::wall_time_budget || why == Termination::non_finite_state)
+    out.status = Status::not_converged;
   if (why == Termination::model_error) out.status = Status::error;
   if (!balance_error.empty()) {
     out.status = Status::error;

@@ -8,6 +8,9 @@
 //   altitude through the floor (ground impact at 0) or through the ceiling, total alpha reaching
 //   the limit; the time limit ends the last step exactly. Rows are sampled at fixed
 //   output_interval_s plus one row at the end.
+// Budgets (IntegratorOptions::max_steps, max_wall_time_s) and a state or row that is not finite
+// end the flight early with status not_converged and the reason in the message: every flight
+// terminates, and no number it reports is NaN or infinite.
 #include <functional>
 
 #include "engine/flight/aero_model.hpp"
@@ -23,6 +26,9 @@ namespace spinfin::flight {
 using FlightProgress = std::function<void(double time_s)>;
 FlightResult fly(const FlightConfig& config, const AeroModel& aero, const Atmosphere& atmosphere,
                  const FlightProgress& progress = {});
+
+// The step budget of a flight: io.max_steps, or by default 10^6 + 100 max_time_s / max_step_s.
+std::uint64_t step_budget(const IntegratorOptions& io, double max_time_s);
 
 // The trajectory row for one state (also used by tests and tools).
 TrajectoryRow make_row(const FlightDynamics& dynamics, const State& x, double t);

@@ -43,8 +43,10 @@ struct TrajectoryRow {
   Status status = Status::ok;  // aerodynamic model status at this point
 };
 
+// step_budget / wall_time_budget: IntegratorOptions::max_steps / max_wall_time_s ran out;
+// non_finite_state: the state left the doubles (an overflowing input or a diverging model).
 enum class Termination { time_limit, ground_impact, altitude_floor, altitude_ceiling, alpha_limit,
-                         integrator_failure, model_error };
+                         integrator_failure, model_error, step_budget, wall_time_budget, non_finite_state };
 
 constexpr const char* termination_name(Termination t) {
   switch (t) {
@@ -55,6 +57,9 @@ constexpr const char* termination_name(Termination t) {
     case Termination::alpha_limit: return "alpha_limit";
     case Termination::integrator_failure: return "integrator_failure";
     case Termination::model_error: return "model_error";
+    case Termination::step_budget: return "step_budget";
+    case Termination::wall_time_budget: return "wall_time_budget";
+    case Termination::non_finite_state: return "non_finite_state";
   }
   return "model_error";
 }
@@ -64,9 +69,9 @@ struct FlightResult {
   ResonanceSummary summary;
   Termination termination = Termination::time_limit;
   // Whether the numbers can be trusted, never a physical outcome (those are in `summary`):
-  // not_converged (integrator gave up); error (a model threw); otherwise the most severe
-  // aerodynamic row status (status_severity, the earliest on a tie), ok when none.
-  // docs/resonance-metrics.md.
+  // not_converged (integrator gave up, a step or wall-time budget ran out, the state became
+  // non-finite); error (a model threw); otherwise the most severe aerodynamic row status
+  // (status_severity, the earliest on a tie), ok when none. docs/resonance-metrics.md.
   Status status = Status::ok;
   // Empty when ok; otherwise which row statuses, in how many rows and when, then
   // "termination: <name>" (and the exception text of a model error).

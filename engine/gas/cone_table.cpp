@@ -78,26 +78,6 @@ ConeState exact(double mach, double angle, const PerfectGas& gas) {
           f.stagnation_pressure_ratio, f.status};
 }
 
-// Below this cone angle the nodes come from slender-cone theory, not Taylor-Maccoll: the
-// direct solver loses accuracy there (the shock sits within ~1e-15 rad of the Mach angle): it
-// returned p/p_inf = 1.00063 for both 9.4e-6 and 7.5e-5 rad at M 14.49 (and, before its
-// ln(theta) rewrite, did not return at all).
-constexpr double kSlenderLimit = 2e-3;
-
-// Linearised (von Karman-Moore) slender cone: Cp = delta^2 (2 ln(2 / (sqrt(M^2 - 1) delta)) - 1),
-// isentropic compression (the shock is a Mach wave to this order), shock at the Mach angle.
-ConeFlow slender_cone(double mach, double angle, const PerfectGas& gas) {
-  ConeFlow f;
-  f.half_angle = angle;
-  f.shock_angle = std::asin(1.0 / mach);
-  const double cp = angle > 0.0 ? angle * angle * (2.0 * std::log(2.0 / (std::sqrt(mach * mach - 1.0) * angle)) - 1.0) : 0.0;
-  f.surface_pressure_ratio = 1.0 + 0.5 * gas.gamma * mach * mach * cp;
-  f.stagnation_pressure_ratio = 1.0;
-  f.surface_mach = mach_from_pressure_ratio(f.surface_pressure_ratio / stagnation_pressure_ratio(mach, gas), gas);
-  f.surface_density_ratio = std::pow(f.surface_pressure_ratio, 1.0 / gas.gamma);
-  return f;
-}
-
 // Step back from the attached limit until Taylor-Maccoll finds the attached solution.
 ConeFlow solve_near_limit(double mach, double max_angle, const PerfectGas& gas) {
   for (double eps = 1e-12; eps < 1e-3; eps *= 10.0) {
@@ -132,9 +112,12 @@ ConeSlice::ConeSlice(double mach, const PerfectGas& gas, int angle_nodes)
   for (int i = 0; i < nodes_; ++i) {
     const double t = static_cast<double>(i) / (nodes_ - 1);
     const double angle = angle_of_t(t, max_half_angle_);
-    const ConeFlow f = i == nodes_ - 1          ? solve_near_limit(mach, max_half_angle_, gas)
-                       : angle < kSlenderLimit ? slender_cone(mach, angle, gas)
-                                               : taylor_maccoll(mach, angle, gas);
+    // Below kSlenderConeLimit taylor_maccoll() answers with slender-cone theory: the direct
+    // solver lost accuracy there (p/p_inf = 1.00063 for both 9.4e-6 and 7.5e-5 rad at M 14.49).
+    const ConeFlow f = i == nodes_ - 1 ? solve_near_limit(mach, max_half_angle_, gas) : taylor_maccoll(mach, angle, gas);
+    if (f.status == Status::not_converged)  // never seen inside the gas domain: no silent node
+      throw std::runtime_error("cone table: Taylor-Maccoll did not converge at Mach " + std::to_string(mach) +
+                               ", half-angle " + std::to_string(angle) + " rad");
     double* v = &values_[static_cast<std::size_t>(kFields * i)];
     v[0] = std::log(f.surface_pressure_ratio);
     v[1] = std::log(f.surface_density_ratio);

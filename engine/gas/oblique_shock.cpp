@@ -1,10 +1,11 @@
 #include "engine/gas/oblique_shock.hpp"
 
-#include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "engine/core/root.hpp"
 
 namespace spinfin::gas {
 
@@ -68,13 +69,9 @@ ObliqueShock oblique_shock(double mach, double deflection, const PerfectGas& gas
   // theta(beta) - deflection changes sign on [mach_angle, beta_max]: negative at the Mach angle
   // (theta = 0), non-negative at beta_max. TOMS 748 converges superlinearly on this bracket.
   auto f = [&](double beta) { return deflection_from_shock_angle(mach, beta, gas) - deflection; };
-  boost::math::tools::eps_tolerance<double> tolerance(50);
-  std::uintmax_t max_iter = 100;
-  const auto [lo, hi] = boost::math::tools::toms748_solve(f, mach_angle, beta_max, -deflection,
-                                                          result.max_deflection - deflection,
-                                                          tolerance, max_iter);
-  result.shock_angle = 0.5 * (lo + hi);
-  if (max_iter >= 100) result.status = Status::not_converged;
+  const Root beta = bracketed_root(f, mach_angle, beta_max, -deflection, result.max_deflection - deflection, 50, 100);
+  result.shock_angle = beta.x;
+  if (!beta.converged) result.status = Status::not_converged;
   result.jump = oblique_jump(mach, result.shock_angle, deflection, gas);
   return result;
 }

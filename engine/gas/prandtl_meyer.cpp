@@ -1,11 +1,11 @@
 #include "engine/gas/prandtl_meyer.hpp"
 
-#include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
+#include "engine/core/root.hpp"
 #include "engine/gas/isentropic.hpp"
 
 namespace spinfin::gas {
@@ -31,16 +31,15 @@ double prandtl_meyer_inverse(double nu, const PerfectGas& gas) {
                                 " rad is outside [0, " + std::to_string(nu_max) + ")");
   if (nu == 0.0) return 1.0;
   auto f = [&](double m) { return prandtl_meyer(m, gas) - nu; };
-  // nu(M) is monotone: grow the upper end geometrically until it brackets the root.
+  // nu(M) is monotone: grow the upper end geometrically until it brackets the root. Inside
+  // [0, nu_max) the root is finite (below ~1e10 for the expansion's cap at nu_max (1 - 1e-9));
+  // 2^100 ends the growth whatever rounding does near nu_max.
   double lo = 1.0, hi = 2.0;
-  while (f(hi) < 0.0) {
+  for (int doubling = 0; doubling < 100 && f(hi) < 0.0; ++doubling) {
     lo = hi;
     hi *= 2.0;
   }
-  boost::math::tools::eps_tolerance<double> tolerance(52);
-  std::uintmax_t max_iter = 200;
-  const auto [a, b] = boost::math::tools::toms748_solve(f, lo, hi, tolerance, max_iter);
-  return 0.5 * (a + b);
+  return bracketed_root(f, lo, hi, 52, 200).x;
 }
 
 Expansion expansion(double mach, double turn, const PerfectGas& gas) {
@@ -62,6 +61,8 @@ Expansion expansion(double mach, double turn, const PerfectGas& gas) {
   result.downstream_mach = prandtl_meyer_inverse(nu2, gas);
   result.pressure_ratio = stagnation_pressure_ratio(mach, gas) /
                           stagnation_pressure_ratio(result.downstream_mach, gas);
+  if (!std::isfinite(result.downstream_mach) || !std::isfinite(result.pressure_ratio))
+    result.status = Status::not_converged;
   return result;
 }
 

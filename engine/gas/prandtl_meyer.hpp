@@ -11,7 +11,8 @@ double prandtl_meyer(double mach, const PerfectGas& gas = {});  // nu, rad; thro
 double prandtl_meyer_max(const PerfectGas& gas = {});           // nu at M = infinity, rad
 
 // Inverse: the Mach number whose nu equals `nu` in [0, nu_max). Solved with TOMS 748 on a
-// bracket grown geometrically in M, to a relative tolerance of ~1e-15 in M.
+// bracket grown geometrically in M, to a relative tolerance of ~1e-15 in M; NaN should the
+// search fail (expansion() then says not_converged).
 double prandtl_meyer_inverse(double nu, const PerfectGas& gas = {});
 
 struct Expansion {

@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <array>
 #include <boost/math/tools/minima.hpp>
-#include <boost/math/tools/roots.hpp>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
+#include "engine/core/root.hpp"
 #include "engine/gas/isentropic.hpp"
 #include "engine/gas/normal_shock.hpp"
 
@@ -20,6 +23,15 @@ namespace odeint = boost::numeric::odeint;
 using State = std::array<double, 2>;  // {V_r, V_theta} / Vmax
 
 constexpr double kOdeTolerance = 1e-10;
+// Steps of one inward integration: 10-130 for every attached cone (M 1.05-60, gamma 1.1-5/3).
+// The conical ODE is singular at a shock so weak that the flow behind it is sonic (beta within
+// ~1e-15 rad of the Mach angle): there the stepper would shrink its step forever, so the
+// integration gives up and the solution is reported not_converged.
+constexpr int kMaxOdeSteps = 10000;
+constexpr int kMaxBracketSteps = 200;  // widening or narrowing the shock-angle bracket
+struct IntegrationFailed : std::runtime_error {  // a std::exception, should one ever escape
+  IntegrationFailed() : std::runtime_error("Taylor-Maccoll: the conical integration did not reach the cone") {}
+};
 
 // Taylor-Maccoll equation as a first-order system (Anderson, Modern Compressible Flow,
 // eq. 10.15, speeds over Vmax), written in s = ln(theta): steps in s are relative steps in
@@ -63,7 +75,8 @@ Surface integrate_to_surface(const State& start, double beta, const PerfectGas& 
   const TaylorMaccollRhs rhs{0.5 * (gas.gamma - 1.0)};
   stepper.initialize(start, std::log(beta), -0.02);
   State x{};
-  while (true) {
+  for (int step = 0;; ++step) {
+    if (step == kMaxOdeSteps) throw IntegrationFailed{};
     const auto [s_old, s_new] = stepper.do_step(rhs);
     observe(stepper, std::exp(s_old), std::exp(s_new));
     if (stepper.current_state()[1] >= 0.0) {
@@ -71,10 +84,9 @@ Surface integrate_to_surface(const State& start, double beta, const PerfectGas& 
         stepper.calc_state(s, x);
         return x[1];
       };
-      boost::math::tools::eps_tolerance<double> tolerance(48);
-      std::uintmax_t iterations = 60;
-      const auto [a, b] = boost::math::tools::toms748_solve(vt, s_new, s_old, tolerance, iterations);
-      const double s = 0.5 * (a + b);
+      const Root root = bracketed_root(vt, s_new, s_old, 48, 60);
+      if (!root.converged) throw IntegrationFailed{};
+      const double s = root.x;
       stepper.calc_state(s, x);
       return {std::exp(s), x[0]};
     }
@@ -111,9 +123,20 @@ ConeFlow surface_state(double mach, double beta, const Surface& s, double p0_rat
   return flow;
 }
 
+// Mach numbers whose Mach angle leaves room below the shock-angle ceiling (kMinMach).
+void require_cone_mach(double mach) {
+  require_supersonic(mach, "Taylor-Maccoll");
+  if (!(mach >= kMinMach)) {
+    char excess[32];
+    std::snprintf(excess, sizeof excess, "%g", mach - 1.0);
+    throw std::invalid_argument(std::string("Taylor-Maccoll: Mach 1 + ") + excess +
+                                " is closer to 1 than the solver resolves (it needs Mach >= 1 + 1e-8)");
+  }
+}
+
 void require_inputs(double mach, double half_angle, const PerfectGas& gas) {
   require_valid(gas);
-  require_supersonic(mach, "Taylor-Maccoll");
+  require_cone_mach(mach);
   if (!std::isfinite(half_angle) || half_angle < 0.0 || half_angle >= 0.5 * std::numbers::pi)
     throw std::invalid_argument("Taylor-Maccoll: half-angle " + std::to_string(half_angle) +
                                 " rad is outside [0, pi/2)");
@@ -125,8 +148,17 @@ struct ConeMaximum {
 };
 
 ConeMaximum find_cone_maximum(double mach, double lo, double hi, const PerfectGas& gas) {
-  auto negative = [&](double beta) { return -cone_angle_for_shock(mach, beta, gas); };
-  const auto [beta, value] = boost::math::tools::brent_find_minima(negative, lo, hi, 40);
+  // An integration fails only for a shock within ~1e-15 rad of the Mach angle, whose cone is a
+  // Mach wave (angle 0) to double precision; the maximum lies far from there.
+  auto negative = [&](double beta) {
+    try {
+      return -cone_angle_for_shock(mach, beta, gas);
+    } catch (const IntegrationFailed&) {
+      return 0.0;
+    }
+  };
+  std::uintmax_t iterations = 200;  // golden-section steps alone would take ~60 for 40 bits
+  const auto [beta, value] = boost::math::tools::brent_find_minima(negative, lo, hi, 40, iterations);
   return {beta, -value};
 }
 
@@ -134,37 +166,16 @@ ConeMaximum find_cone_maximum(double mach, double lo, double hi, const PerfectGa
 // speed and the conical solution degenerates.
 constexpr double kShockAngleCeiling = 0.5 * std::numbers::pi - 1e-4;
 
-}  // namespace
-
-ConeFlow cone_from_shock_angle(double mach, double shock_angle, const PerfectGas& gas) {
-  require_valid(gas);
-  require_supersonic(mach, "Taylor-Maccoll");
-  const double mu = std::asin(1.0 / mach);
-  if (!(shock_angle > mu && shock_angle < 0.5 * std::numbers::pi))
-    throw std::invalid_argument("Taylor-Maccoll: shock angle " + std::to_string(shock_angle) +
-                                " rad is outside (Mach angle, pi/2)");
-  const ShockState shock = behind_shock(mach, shock_angle, gas);
-  const Surface s = integrate_to_surface(shock.velocity, shock_angle, gas,
-                                         [](auto&, double, double) {});
-  return surface_state(mach, shock_angle, s, shock.stagnation_ratio, gas);
+// The answer when the integration or the shock-angle search gave up: the inputs, no surface
+// values (NaN: nothing that could pass for a solution), not_converged.
+ConeFlow not_converged(double half_angle, double shock_angle) {
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  ConeFlow flow{half_angle, shock_angle, kNone, kNone, kNone, kNone, kNone, kNone, kNone, Status::not_converged};
+  return flow;
 }
 
-double max_cone_half_angle(double mach, const PerfectGas& gas) {
-  require_valid(gas);
-  require_supersonic(mach, "Taylor-Maccoll");
-  const double mu = std::asin(1.0 / mach);
-  return find_cone_maximum(mach, mu + 1e-9, kShockAngleCeiling, gas).half_angle;
-}
-
-ConeFlow taylor_maccoll(double mach, double half_angle, const PerfectGas& gas) {
-  require_inputs(mach, half_angle, gas);
-  const double mu = std::asin(1.0 / mach);
-  if (half_angle == 0.0) {
-    ConeFlow flow;
-    flow.shock_angle = mu;
-    flow.surface_mach = mach;
-    return flow;
-  }
+// The direct problem inside the solver's domain (taylor_maccoll() handles the limits).
+ConeFlow solve_direct(double mach, double half_angle, double mu, const PerfectGas& gas) {
   // First guess from the hypersonic small-angle relation of Rasmussen (Hypersonic Flow, 1994,
   // eq. 5.37): (sin beta / sin theta)^2 = (g + 1)/2 + 1/(M sin theta)^2.
   const double st = std::sin(half_angle);
@@ -184,7 +195,9 @@ ConeFlow taylor_maccoll(double mach, double half_angle, const PerfectGas& gas) {
   if (f_hi >= 0.0) {
     lo = scaled(hi, 0.98);
     f_lo = f(lo);
-    while (f_lo >= 0.0) {
+    // (beta - mu) shrinks by 0.8 a step: below 1e-15 rad (f = -half_angle) in < 160 steps.
+    for (int step = 0; f_lo >= 0.0; ++step) {
+      if (step == kMaxBracketSteps) return not_converged(half_angle, std::numeric_limits<double>::quiet_NaN());
       hi = lo;
       f_hi = f_lo;
       lo = scaled(lo, 0.8);
@@ -196,7 +209,9 @@ ConeFlow taylor_maccoll(double mach, double half_angle, const PerfectGas& gas) {
     hi = scaled(lo, 1.02);
     f_hi = f(hi);
     double factor = 1.02;
-    while (f_hi < 0.0) {
+    // The factor grows by 1.5 a step: at the ceiling within ~20 steps.
+    for (int step = 0; f_hi < 0.0; ++step) {
+      if (step == kMaxBracketSteps) return not_converged(half_angle, std::numeric_limits<double>::quiet_NaN());
       if (f_hi < f_lo || hi == kShockAngleCeiling) {
         const ConeMaximum peak = find_cone_maximum(mach, std::max(mu + 1e-9, lo - 0.5 * (hi - lo)), hi, gas);
         if (peak.half_angle < half_angle) {
@@ -221,17 +236,78 @@ ConeFlow taylor_maccoll(double mach, double half_angle, const PerfectGas& gas) {
       f_hi = f(hi);
     }
   }
-  boost::math::tools::eps_tolerance<double> tolerance(40);
-  std::uintmax_t iterations = 60;
-  const auto [a, b] = boost::math::tools::toms748_solve(f, lo, hi, f_lo, f_hi, tolerance, iterations);
-  const double beta = 0.5 * (a + b);
+  const Root root = bracketed_root(f, lo, hi, f_lo, f_hi, 40, 60);
+  if (!root.converged) return not_converged(half_angle, root.x);
+  const double beta = root.x;
   const ShockState shock = behind_shock(mach, beta, gas);
   const Surface s = surface_for_shock(mach, beta, gas);
   ConeFlow flow = surface_state(mach, beta, s, shock.stagnation_ratio, gas);
   flow.half_angle = half_angle;  // report the requested angle; s.theta matches it to ~1e-13
-  if (iterations >= 60) flow.status = Status::not_converged;
   return flow;
 }
+
+
+}  // namespace
+
+ConeFlow cone_from_shock_angle(double mach, double shock_angle, const PerfectGas& gas) {
+  require_valid(gas);
+  require_cone_mach(mach);
+  const double mu = std::asin(1.0 / mach);
+  if (!(shock_angle > mu && shock_angle < 0.5 * std::numbers::pi))
+    throw std::invalid_argument("Taylor-Maccoll: shock angle " + std::to_string(shock_angle) +
+                                " rad is outside (Mach angle, pi/2)");
+  const ShockState shock = behind_shock(mach, shock_angle, gas);
+  try {
+    const Surface s = integrate_to_surface(shock.velocity, shock_angle, gas, [](auto&, double, double) {});
+    return surface_state(mach, shock_angle, s, shock.stagnation_ratio, gas);
+  } catch (const IntegrationFailed&) {
+    return not_converged(std::numeric_limits<double>::quiet_NaN(), shock_angle);
+  }
+}
+
+ConeFlow slender_cone(double mach, double half_angle, const PerfectGas& gas) {
+  ConeFlow f;
+  f.half_angle = half_angle;
+  f.shock_angle = std::asin(1.0 / mach);
+  const double b = std::sqrt(mach * mach - 1.0);
+  const double cp = half_angle > 0.0 ? half_angle * half_angle * (2.0 * std::log(2.0 / (b * half_angle)) - 1.0) : 0.0;
+  f.surface_cp = cp;
+  f.surface_pressure_ratio = 1.0 + 0.5 * gas.gamma * mach * mach * cp;
+  f.stagnation_pressure_ratio = 1.0;  // isentropic to this order
+  f.surface_mach = mach_from_pressure_ratio(f.surface_pressure_ratio / stagnation_pressure_ratio(mach, gas), gas);
+  f.surface_density_ratio = std::pow(f.surface_pressure_ratio, 1.0 / gas.gamma);
+  f.surface_temperature_ratio = stagnation_temperature_ratio(mach, gas) / stagnation_temperature_ratio(f.surface_mach, gas);
+  f.surface_speed_ratio = f.surface_mach / mach * std::sqrt(f.surface_temperature_ratio);
+  return f;
+}
+
+double max_cone_half_angle(double mach, const PerfectGas& gas) {
+  require_valid(gas);
+  require_cone_mach(mach);
+  const double mu = std::asin(1.0 / mach);
+  return find_cone_maximum(mach, mu + 1e-9, kShockAngleCeiling, gas).half_angle;
+}
+
+ConeFlow taylor_maccoll(double mach, double half_angle, const PerfectGas& gas) {
+  require_inputs(mach, half_angle, gas);
+  const double mu = std::asin(1.0 / mach);
+  if (half_angle == 0.0) {
+    ConeFlow flow;
+    flow.shock_angle = mu;
+    flow.surface_mach = mach;
+    return flow;
+  }
+  // Slender enough that the shock is a Mach wave to double precision (and the integration near
+  // it singular), thick enough relative to sqrt(M^2 - 1) for linear theory to hold.
+  if (half_angle < kSlenderConeLimit && half_angle < 0.1 * std::sqrt(mach * mach - 1.0))
+    return slender_cone(mach, half_angle, gas);
+  try {
+    return solve_direct(mach, half_angle, mu, gas);
+  } catch (const IntegrationFailed&) {
+    return not_converged(half_angle, std::numeric_limits<double>::quiet_NaN());
+  }
+}
+
 
 std::vector<ConeRay> cone_rays(double mach, double half_angle, int count, const PerfectGas& gas) {
   if (count < 2) throw std::invalid_argument("cone_rays: count must be >= 2");

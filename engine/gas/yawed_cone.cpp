@@ -58,7 +58,7 @@ constexpr int kMaxSteps = 20000;  // accepted + rejected; ~200 are typical
 // 2x2 system is singular at the shock. Slender-body theory instead (CN_alpha = 2, the wall
 // cross-flow of a circle in potential cross-flow, w1 = 2); the first-order solution approaches
 // it to 0.1% at 0.1 deg.
-constexpr double kSlenderLimit = 2e-3;
+constexpr double kSlenderLimit = kSlenderConeLimit;  // taylor_maccoll.hpp
 
 struct ShockJump1 {
   double k, dk;    // rho_inf / rho_2 and its Mn-derivative

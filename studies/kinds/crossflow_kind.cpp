@@ -26,7 +26,7 @@ class CrossflowEvaluator final : public Evaluator {
  public:
   std::string kind() const override { return "crossflow"; }
   std::vector<InputSpec> inputs() const override {
-    return {{"mach", "free-stream Mach number (> 1)", true, {}, true, NumberRange{1.0, kInfinity, true, true, "supersonic free stream"}},
+    return {{"mach", "free-stream Mach number (> 1)", true, {}, true, NumberRange{gas::kMinMach, gas::kMaxMach, false, false, "supersonic free stream, within the perfect-gas solvers' range"}},
             {"half_angle_deg", "cone half-angle, deg (attached cone shock)", true, {}, true, NumberRange{0.0, 90.0, true, true, "cone half-angle in degrees"}},
             {"bluntness", "nose radius over base radius Rn/Rb, in [0, 1)", true, {}, true, NumberRange{0.0, 1.0, false, true, "Rn / Rb"}},
             {"alpha_deg", "total incidence, deg, in [0, 90)", true, {}, true, NumberRange{0.0, 90.0, false, true, "total incidence in degrees"}},
@@ -34,7 +34,7 @@ class CrossflowEvaluator final : public Evaluator {
             {"step_deg", "roll step, deg, dividing 180", false, body::kDefaultRollStepDeg, true, NumberRange{body::kMinRollStepDeg, 180.0, false, false, "roll step in degrees (at least 0.01: 18000 roll nodes)"}},
             {"decay_start_deg", "roll angle from which w decays to 0 at 180 deg", false, body::kDefaultDecayStartDeg, true, NumberRange{0.0, 180.0, false, false, "roll angle in degrees"}},
             {"station_x_over_rn", "station: distance from the virtual apex over Rn (default: the base)", false, nullptr, true, NumberRange{0.0, kInfinity, true, true, "distance from the virtual apex over Rn"}},
-            {"gamma", "ratio of specific heats", false, gas::kAirGamma, true, NumberRange{1.0, 5.0 / 3.0, true, false, "ratio of specific heats"}},
+            {"gamma", "ratio of specific heats", false, gas::kAirGamma, true, NumberRange{gas::kMinGamma, gas::kMaxGamma, false, false, "ratio of specific heats, within the perfect-gas solvers' range"}},
             {"reynolds_per_m", "free-stream unit Reynolds number, 1/m, for the auto entropy model (default: Re 1e6 on the base diameter)", false, nullptr, true, NumberRange{0.0, kInfinity, true, true, "unit Reynolds number"}},
             {"base_radius_m", "base radius, m (with reynolds_per_m)", false, body::SphereCone{}.base_radius, true, NumberRange{0.0, kInfinity, true, true, "base radius in metres"}}};
   }
@@ -56,9 +56,9 @@ class CrossflowEvaluator final : public Evaluator {
     const double alpha_deg = number_input(sample, "alpha_deg");
     const double gamma = number_input(sample, "gamma", gas::kAirGamma);
     if (!(mach > 1.0)) throw std::invalid_argument("mach " + text(mach) + " is not > 1");
-    if (!(gamma > 1.0 && gamma <= 5.0 / 3.0)) throw std::invalid_argument("gamma " + text(gamma) + " is outside (1, 5/3]");
     if (!(bluntness >= 0.0 && bluntness < 1.0)) throw std::invalid_argument("bluntness " + text(bluntness) + " is outside [0, 1)");
     const gas::PerfectGas g{gamma};
+    gas::require_valid(g);
 
     Row r;
     r.values.assign(outputs().size(), kNoValue);

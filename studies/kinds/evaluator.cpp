@@ -2,6 +2,7 @@
 // typed reading of a numeric input from a sample document.
 #include "studies/kinds/evaluator.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -14,14 +15,13 @@ std::string NumberRange::violation(double x) const {
   const bool below = open_min ? !(x > min) : !(x >= min);
   const bool above = open_max ? !(x < max) : !(x <= max);
   if (!below && !above) return "";
-  const auto bound = [](double b) {
+  const auto text = [](double b) {  // the shortest text that reads back to b: 1.00000001, not 1
     if (std::isinf(b)) return std::string(b > 0 ? "inf" : "-inf");
-    std::ostringstream o;
-    o << b;
-    return o.str();
+    char buf[32];
+    return std::string(buf, std::to_chars(buf, buf + sizeof buf, b).ptr);
   };
   std::ostringstream o;
-  o << "value " << x << " is outside " << (open_min ? "(" : "[") << bound(min) << ", " << bound(max)
+  o << "value " << text(x) << " is outside " << (open_min ? "(" : "[") << text(min) << ", " << text(max)
     << (open_max ? ")" : "]");
   if (!why.empty()) o << ": " << why;
   return o.str();

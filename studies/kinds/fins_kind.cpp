@@ -42,7 +42,7 @@ class FinsEvaluator final : public Evaluator {
  public:
   std::string kind() const override { return "fins"; }
   std::vector<InputSpec> inputs() const override {
-    return {{"mach", "free-stream Mach number (> 1)", true, {}, true, NumberRange{1.0, kInfinity, true, true, "supersonic free stream"}},
+    return {{"mach", "free-stream Mach number (> 1)", true, {}, true, NumberRange{gas::kMinMach, gas::kMaxMach, false, false, "supersonic free stream, within the perfect-gas solvers' range"}},
             {"alpha_deg", "total incidence, deg, in [0, 60]", true, {}, true, NumberRange{0.0, 60.0, false, false, "total incidence in degrees"}},
             {"cant_deg", "control cant of the movable fins, deg (default 0)", false, 0.0, true, NumberRange{-30.0, 30.0, false, false, "control cant in degrees"}},
             {"roll_deg", "vehicle roll orientation phi for cm_yaw / cn_pitch, deg (default 0)", false, 0.0, true, NumberRange{-360.0, 360.0, false, false, "roll in degrees"}},

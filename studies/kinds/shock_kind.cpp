@@ -13,9 +13,9 @@ class ShockEvaluator final : public Evaluator {
  public:
   std::string kind() const override { return "shock"; }
   std::vector<InputSpec> inputs() const override {
-    return {{"mach", "upstream Mach number (> 1)", true, {}, true, NumberRange{1.0, kInfinity, true, true, "supersonic free stream"}},
+    return {{"mach", "upstream Mach number (> 1)", true, {}, true, NumberRange{gas::kMinMach, gas::kMaxMach, false, false, "supersonic free stream, within the perfect-gas solvers' range"}},
             {"deflection_deg", "flow deflection (wedge half-angle), deg", true, {}, true, NumberRange{0.0, 90.0, false, true, "flow deflection in degrees"}},
-            {"gamma", "ratio of specific heats", false, gas::kAirGamma, true, NumberRange{1.0, 5.0 / 3.0, true, false, "ratio of specific heats"}}};
+            {"gamma", "ratio of specific heats", false, gas::kAirGamma, true, NumberRange{gas::kMinGamma, gas::kMaxGamma, false, false, "ratio of specific heats, within the perfect-gas solvers' range"}}};
   }
   std::vector<OutputColumn> outputs() const override {
     return {{"shock_angle_deg", "shock angle from the upstream flow, deg"},

@@ -49,8 +49,9 @@ void read_initial(const json& j, FlightScenario& s) {
   i.launch.heading = deg_to_rad(r.number("heading_deg", 0.0, -360.0, 360.0));
   i.alpha_total = deg_to_rad(r.number("alpha_total_deg", 0.0, 0.0, 180.0));
   i.roll_orientation = deg_to_rad(r.number("roll_orientation_deg", 0.0, -360.0, 360.0));
-  i.body_rates = {2.0 * kPi * r.number("spin_hz", 0.0), deg_to_rad(r.number("pitch_rate_deg_s", 0.0)),
-                  deg_to_rad(r.number("yaw_rate_deg_s", 0.0))};
+  // Bounded so the rates in rad/s stay finite (a spin of 1e308 Hz overflowed to inf).
+  i.body_rates = {2.0 * kPi * r.number("spin_hz", 0.0, -1e6, 1e6), deg_to_rad(r.number("pitch_rate_deg_s", 0.0, -1e8, 1e8)),
+                  deg_to_rad(r.number("yaw_rate_deg_s", 0.0, -1e8, 1e8))};
   i.cant = deg_to_rad(r.number("cant_deg", 0.0, -45.0, 45.0));
   r.finish();
 }
@@ -96,6 +97,8 @@ void read_integrator(const json& j, FlightScenario& s) {
   io.rel_tol = r.number("rel_tol", 1e-8, 0.0, 1.0, true);
   io.max_step_s = r.number("max_step_s", io.max_step_s, 0.0, 10.0, true);
   io.output_interval_s = r.number("output_interval_s", io.output_interval_s, 0.0, 100.0, true);
+  io.max_steps = static_cast<std::uint64_t>(r.integer("max_steps", 0, 1, 1'000'000'000'000));  // 0: the default
+  io.max_wall_time_s = r.number("max_wall_time_s", io.max_wall_time_s, 0.0, 1e7, true);
   r.finish();
 }
 

@@ -4,6 +4,7 @@
 // CLI turns into exit 2.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -51,13 +52,13 @@ class Reader {
     if (!j_.contains(key)) fail(at(key), "required number is missing");
     return checked(key, lo, hi, open_lo);
   }
-  // A whole number within [lo, hi] (a count of nodes); default when absent.
-  int integer(const std::string& key, int fallback, int lo, int hi) {
+  // A whole number within [lo, hi] (a count of nodes or steps); default when absent.
+  std::int64_t integer(const std::string& key, std::int64_t fallback, std::int64_t lo, std::int64_t hi) {
     used_.push_back(key);
     if (!j_.contains(key)) return fallback;
-    const double x = checked(key, lo, hi, false);
+    const double x = checked(key, static_cast<double>(lo), static_cast<double>(hi), false);
     if (x != std::floor(x)) fail(at(key), "expected a whole number", &j_[key]);
-    return static_cast<int>(x);
+    return static_cast<std::int64_t>(x);  // within [lo, hi]: exact
   }
   bool boolean(const std::string& key, bool fallback) {
     used_.push_back(key);

@@ -8,9 +8,8 @@ namespace spinfin::cli {
 
 std::string number_text(double x) {
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  std::ostringstream s;
-  s << x;
-  return s.str();
+  char buf[32];  // the shortest text that reads back to x: 1.00000001, not 1
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
 }
 
 bool Allowed::contains(double x) const {
@@ -40,10 +39,38 @@ CLI::Validator number_in(const Allowed& allowed) {
       range);
 }
 
-nlohmann::ordered_json number_or_null(double x) {
-  return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json();
-}
+// A non-finite double stays a number here (dump() prints it as null) so that print_json can
+// still tell a NaN from an intentional null.
+nlohmann::ordered_json number_or_null(double x) { return nlohmann::ordered_json(x); }
 
-void print_json(const nlohmann::ordered_json& j) { std::cout << j.dump(2) << '\n'; }
+namespace {
+// The JSON pointer of the first number in `j` that is not finite, or "" when there is none.
+std::string first_non_finite(const nlohmann::ordered_json& j, const std::string& at) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>())) return at.empty() ? "/" : at;
+  if (j.is_object())
+    for (const auto& [key, value] : j.items())
+      if (auto p = first_non_finite(value, at + "/" + key); !p.empty()) return p;
+  if (j.is_array())
+    for (std::size_t i = 0; i < j.size(); ++i)
+      if (auto p = first_non_finite(j[i], at + "/" + std::to_string(i)); !p.empty()) return p;
+  return "";
+}
+}  // namespace
+
+void print_json(const nlohmann::ordered_json& j) {
+  // The last guard of every one-point command: a number that is not finite under status ok
+  // would be an untrustworthy number reported as trustworthy, so the status says error and why.
+  if (j.is_object() && j.value("status", "") == "ok") {
+    if (const std::string where = first_non_finite(j, ""); !where.empty()) {
+      nlohmann::ordered_json flagged = j;
+      flagged["status"] = "error";
+      flagged["message"] = "non-finite value at " + where + " with status ok: a numerical failure inside the "
+                           "model's range (please report the command)";
+      std::cout << flagged.dump(2) << '\n';
+      return;
+    }
+  }
+  std::cout << j.dump(2) << '\n';
+}
 
 }  // namespace spinfin::cli

@@ -34,10 +34,11 @@ inline CLI::Validator number_in(double min, double max, bool open_min, bool open
   return number_in(Allowed{min, max, open_min, open_max, why});
 }
 
-// A JSON number, or null where the value is not finite (JSON has no NaN).
+// A JSON number; printed as null where it is not finite (JSON has no NaN).
 nlohmann::ordered_json number_or_null(double x);
 
-// Prints `j` to stdout (2-space indent). Non-finite numbers are written as null, never NaN.
+// Prints `j` to stdout (2-space indent). Non-finite numbers are written as null, never NaN; one
+// under "status": "ok" turns the status into "error" with a "message" naming its pointer.
 void print_json(const nlohmann::ordered_json& j);
 
 // Each subcommand registers itself; `run` holds what happens when it was chosen.

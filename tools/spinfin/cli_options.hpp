@@ -39,11 +39,12 @@ void add_quiet(CLI::App* cmd, bool& quiet);
 namespace option {
 
 // Free stream.
-inline const Allowed kSupersonic{1.0, kInf, true, true, "supersonic flow is required"};
-inline const Allowed kGamma{1.0, 5.0 / 3.0, true, false, "perfect gas: 1 < gamma <= 5/3"};
+// The perfect-gas solvers' range (engine/gas/perfect_gas.hpp).
+inline const Allowed kSupersonic{gas::kMinMach, gas::kMaxMach, false, false, "supersonic flow, within the perfect-gas solvers' range"};
+inline const Allowed kGamma{gas::kMinGamma, gas::kMaxGamma, false, false, "perfect gas within the solvers' range: 1.01 <= gamma <= 5/3"};
 inline const NumberOption kMach{"--mach", "free-stream Mach number (> 1)", kSupersonic, true};
 inline const NumberOption kGasGamma{
-    "--gamma", "ratio of specific heats (> 1, default " + number_text(gas::kAirGamma) + ")", kGamma};
+    "--gamma", "ratio of specific heats (1.01 to 5/3, default " + number_text(gas::kAirGamma) + ")", kGamma};
 inline const NumberOption kBodyGamma{"--gamma", "ratio of specific heats (default " + number_text(gas::kAirGamma) + ")",
                                      kGamma};
 
@@ -59,7 +60,7 @@ inline const NumberOption kBodyAlpha{"--alpha", "total angle of attack, deg, in 
 
 // Fin model (`fins` checks these one at a time, `table` each value of its lists).
 inline const NumberOption kFinMach{"--mach", "free-stream Mach number (> 1)",
-                                   {1.0, kInf, true, true, "supersonic free stream"}, true};
+                                   {gas::kMinMach, gas::kMaxMach, false, false, "supersonic free stream, within the perfect-gas solvers' range"}, true};
 inline const NumberOption kFinAlpha{"--alpha", "total angle of attack, deg, in [0, 60]",
                                     {0.0, 60.0, false, false, "total incidence in degrees"}, true};
 inline const NumberOption kFinCant{"--cant", "control cant of the movable fins, deg (default 0)",

@@ -51,7 +51,7 @@ void register_expansion(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("expansion", "Prandtl-Meyer expansion through a turn (JSON)");
   cmd->add_option("--mach", o->mach, "upstream Mach number (>= 1)")
       ->required()
-      ->check(number_in(1.0, kInf, false, true, "Prandtl-Meyer flow is supersonic"));
+      ->check(number_in(1.0, gas::kMaxMach, false, false, "Prandtl-Meyer flow is supersonic, within the perfect-gas solvers' range"));
   add_number(cmd, option::kGasGamma, o->gamma);
   cmd->add_option("--turn", o->angle_deg, "expansion turn angle, deg, >= 0")
       ->required()

@@ -6,6 +6,8 @@
 
 #include <Eigen/Dense>
 
+#include "engine/core/units.hpp"
+#include "engine/flight/atmosphere_model.hpp"
 #include "engine/flight/fly.hpp"
 
 namespace spinfin::flight::test {
@@ -23,6 +25,18 @@ inline FlightConfig quiet_flight(double speed, double duration) {
   c.integrator.output_interval_s = 0.005;
   return c;
 }
+
+// A 100 kg body (I_x 1, I_t 10 kg m^2, d 0.5 m) in that flight at 1500 m/s for 20 s, through
+// small_body_air (q = 112.5 kPa, Mach 5).
+inline FlightConfig small_body_flight() {
+  FlightConfig c = quiet_flight(1500.0, 20.0);
+  c.mass.mass_kg = 100.0;
+  c.mass.axial_inertia = 1.0;
+  c.mass.transverse_inertia_y = c.mass.transverse_inertia_z = 10.0;
+  c.reference = {kPi * 0.0625, 0.5};
+  return c;
+}
+inline const ConstantAtmosphere small_body_air({0.1, 20000.0, 300.0});
 
 // Complex angle of attack in the non-rolling (inertial) frame for flight near the inertial x
 // axis: zeta = (e - v/|v|)_y + i (e - v/|v|)_z, e the nose direction (first order in angles).

@@ -16,14 +16,10 @@
 namespace spinfin::flight {
 namespace {
 
-const ConstantAtmosphere kAir({0.1, 20000.0, 300.0});
+const ConstantAtmosphere& kAir = test::small_body_air;
 
 FlightConfig unstable_body() {
-  FlightConfig c = test::quiet_flight(1500.0, 20.0);
-  c.mass.mass_kg = 100.0;
-  c.mass.axial_inertia = 1.0;
-  c.mass.transverse_inertia_y = c.mass.transverse_inertia_z = 10.0;
-  c.reference = {kPi * 0.0625, 0.5};
+  FlightConfig c = test::small_body_flight();
   c.initial.alpha_total = deg_to_rad(0.1);
   c.stop.alpha_limit = deg_to_rad(30.0);
   c.integrator.abs_tol = c.integrator.rel_tol = 1e-10;

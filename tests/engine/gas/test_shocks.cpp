@@ -68,8 +68,10 @@ TEST(ObliqueShock, MaximumDeflectionNaca1135) {
   EXPECT_NEAR(rad_to_deg(max_deflection(1.5)), 12.11, 0.01);
   EXPECT_NEAR(rad_to_deg(max_deflection(2.0)), 22.97, 0.01);
   EXPECT_NEAR(rad_to_deg(max_deflection(3.0)), 34.07, 0.01);
-  // Hypersonic limit for gamma = 1.4: 45.58 deg (Anderson, Fig. 4.9).
-  EXPECT_NEAR(rad_to_deg(max_deflection(1e4)), 45.58, 0.01);
+  // Hypersonic limit for gamma = 1.4: 45.58 deg (Anderson, Fig. 4.9), approached from below; at
+  // Mach 100, the solvers' upper end (perfect_gas.hpp), the closed form gives 45.573 deg.
+  EXPECT_NEAR(rad_to_deg(max_deflection(kMaxMach)), 45.58, 0.01);
+  EXPECT_LT(max_deflection(kMaxMach), deg_to_rad(45.5847));
 }
 
 TEST(ObliqueShock, WeakDeflectionTendsToMachWave) {

@@ -1,5 +1,6 @@
 // The study kind `trajectory` against fly_scenario() and `spinfin fly` on the same scenario
 // (the linear-aero demo, stopped early for test speed), and its base-document check.
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -194,6 +195,35 @@ TEST(TrajectoryEvaluator, TableAeroStudiesShareTablesBetweenSamples) {
   EXPECT_EQ(rows[7].values[column("peak_alpha_deg")], rad_to_deg(alone.summary.peak_alpha));
   EXPECT_EQ(rows[7].values[column("final_spin_hz")], alone.summary.final_spin_hz);
   EXPECT_EQ(rows[7].values[column("max_fin_normal_force_N")], alone.summary.max_fin_normal_force_N);
+}
+
+TEST(TrajectoryEvaluator, AHopelessRowMeetsItsBudgetAndNeverStallsTheStudy) {
+  // The issue: one row with integrator.abs_tol 1e-320 (or a spin of 1e6 Hz) ran for minutes or
+  // forever and stalled the whole study. Now it ends at its step budget with status
+  // not_converged and the reason, and the other rows are as they were.
+  json base = short_demo();
+  base["integrator"]["max_steps"] = 20000;  // ~10x what the 4 s demo needs
+  const json doc = {{"kind", "trajectory"}, {"base", base},
+                    {"parameters", {{{"path", "integrator.abs_tol"}, {"values", {1e-8, 1e-320}}},
+                                    {{"path", "initial.spin_hz"}, {"values", {3.0, 1e6}}}}}};
+  const Study s = parse_study(doc);
+  SharedCache cache;
+  std::vector<json> samples;
+  for (const auto& v : std::vector<std::vector<json>>{{1e-8, 3.0}, {1e-320, 3.0}, {1e-8, 1e6}})
+    samples.push_back(resolve_sample(s, v));
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<Row> rows = evaluate_batch(*s.evaluator, samples, cache, 2);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(60));
+  EXPECT_EQ(rows[0].status, Status::ok) << rows[0].message;
+  for (std::size_t i : {1u, 2u}) {
+    EXPECT_EQ(rows[i].status, Status::not_converged) << i;
+    EXPECT_THAT(rows[i].message, HasSubstr("termination: step_budget: the step budget of 20000 steps (integrator.max_steps)"));
+    for (double v : rows[i].values) EXPECT_TRUE(std::isnan(v) || std::isfinite(v));  // empty or finite, never inf
+  }
+  // Out-of-range inputs are refused before anything runs: a spin of 1e308 Hz overflowed to inf.
+  json bad = doc;
+  bad["parameters"][1]["values"] = {3.0, 1e308};
+  EXPECT_THAT([&] { parse_study(bad); }, ::testing::ThrowsMessage<SpecError>(HasSubstr("/initial/spin_hz: outside the allowed range")));
 }
 
 // Fields left at their default in the scenario or vehicle file (the fins' cant_deg, the trim

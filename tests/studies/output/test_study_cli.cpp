@@ -119,7 +119,7 @@ TEST(StudiesCli, BadStudiesExitTwoNamingThePathAndLeaveOutputUntouched) {
       {R"({"kind": "cone", "parameters": [{"path": "mach.x", "values": [2]}]})", "/parameters/0/path:"},
       {R"({"kind": "fins", "parameters": [{"path": "mach", "values": [2]}]})", "/base: kind 'fins' needs 'mach' in the base"},
       {R"({"kind": "cone", "base": {"half_angle_deg": 10}, "parameters": [{"path": "mach", "values": [2, 0.5]}]})",
-       "/parameters/0/values/1: with mach = 0.5: /base/mach: value 0.5 is outside (1, inf)"},
+       "/parameters/0/values/1: with mach = 0.5: /base/mach: value 0.5 is outside [1.00000001, 100]"},
       {R"({"kind": "cone", "base": {"half_angle_deg": 10}, "design": {"type": "monte_carlo", "samples": 5},
            "parameters": [{"path": "mach", "distribution": {"type": "choice", "values": [2, 3], "weights": [1, -1]}}]})",
        "/parameters/0/distribution/weights/1: a weight must be finite and >= 0"},

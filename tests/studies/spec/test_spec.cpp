@@ -162,13 +162,13 @@ TEST(StudiesSpec, BadChoicesNameThePointer) {
 }
 
 TEST(StudiesSpec, ValuesOutsideAnInputsDomainAreRejected) {
-  // The cone kind's declared domains: Mach in (1, inf), half-angle in (0, 90) deg, gamma in (1, 5/3].
+  // The cone kind's declared domains: Mach in [1 + 1e-8, 100], half-angle in (0, 90) deg, gamma in [1.01, 5/3].
   json d = cone_grid();
   d["parameters"][0]["values"] = {2, 0.5};
-  EXPECT_THAT(error_of(d), HasSubstr("/parameters/0/values/1: with mach = 0.5: /base/mach: value 0.5 is outside (1, inf): supersonic free stream"));
+  EXPECT_THAT(error_of(d), HasSubstr("/parameters/0/values/1: with mach = 0.5: /base/mach: value 0.5 is outside [1.00000001, 100]: supersonic free stream"));
   d = cone_grid();
   d["base"]["gamma"] = 1.9;
-  EXPECT_THAT(error_of(d), HasSubstr("/base/gamma: value 1.9 is outside (1, 1.66667]"));
+  EXPECT_THAT(error_of(d), HasSubstr("/base/gamma: value 1.9 is outside [1.01, 1.6666666666666667]"));
   d = cone_grid();
   d["parameters"][1]["range"] = {{"from", 0}, {"to", 10}, {"count", 3}};
   EXPECT_THAT(error_of(d), HasSubstr("/parameters/1/range: with half_angle_deg = 0"));
