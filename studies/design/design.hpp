@@ -21,6 +21,16 @@
 
 namespace spinfin::studies {
 
+// The sampling scheme: everything that maps (study, seed, index) to a sample's values (the
+// design orders above, random.hpp's SplitMix64 seeding and stream domains, mt19937_64, the
+// 53-bit uniforms, the Lemire draw of the LHS permutations, the inverse CDFs). Recorded in
+// study.json; resume and merge refuse a folder drawn by another scheme, since its rows would mix
+// two sample sets. The first samples of each random design are committed as test data
+// (tests/data/golden-designs.json): a change to any of the above fails that test, and must come
+// with a new scheme number and regenerated draws. Folders written before the number was
+// recorded were drawn by scheme 1.
+inline constexpr int kSamplingScheme = 1;
+
 // Stream domains (random.hpp stream_seed): values of a sample, LHS permutation of a dimension.
 inline constexpr std::uint64_t kSampleDomain = 0x5a4d'504c'4553ULL;  // "SAMPLES"
 inline constexpr std::uint64_t kLhsDomain = 0x4c48'5350'4552ULL;     // "LHSPER"

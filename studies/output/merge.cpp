@@ -59,6 +59,7 @@ MergeSummary merge_outputs(const std::vector<fs::path>& dirs, const fs::path& ou
     if (hash.empty()) hash = h, count = s.count;
     if (h != hash)
       throw OutputDirError(d.string() + " holds another study (" + h + ") than " + dirs.front().string() + " (" + hash + ")");
+    require_sampling_scheme(s.record, d.string(), "merging would mix two sample sets; run that shard again with this spinfin");
     if (s.count != count)
       throw OutputDirError(d.string() + " is a shard of " + std::to_string(s.count) + ", " + dirs.front().string() +
                            " of " + std::to_string(count));

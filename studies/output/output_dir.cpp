@@ -7,8 +7,9 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "spinfin/version.hpp"
-#include "studies/output/output_lock.hpp"
+#include "studies/design/design.hpp"
 #include "studies/output/csv.hpp"
+#include "studies/output/output_lock.hpp"
 #include "studies/spec/hash.hpp"
 #include "studies/spec/json_file.hpp"
 
@@ -20,6 +21,7 @@ nlohmann::ordered_json study_record(const Study& study, const Shard& shard, std:
   nlohmann::ordered_json r;
   r["spinfin_version"] = kVersion;
   r["study_hash"] = hash_text(study.hash);
+  r["sampling_scheme"] = kSamplingScheme;
   r["samples"] = total;
   if (shard.sharded()) {
     const auto [first, end] = shard.slice(total);
@@ -28,6 +30,13 @@ nlohmann::ordered_json study_record(const Study& study, const Shard& shard, std:
   r["columns"] = study.columns();
   r["study"] = nlohmann::ordered_json::parse(study.resolved.dump());
   return r;
+}
+
+void require_sampling_scheme(const nlohmann::json& record, const std::string& dir, const std::string& remedy) {
+  const nlohmann::json scheme = record.contains("sampling_scheme") ? record["sampling_scheme"] : nlohmann::json(1);
+  if (scheme == kSamplingScheme) return;
+  throw OutputDirError(dir + " holds samples drawn by sampling scheme " + scheme.dump() + ", this spinfin draws scheme " +
+                       std::to_string(kSamplingScheme) + " (same study and seed, other values): " + remedy);
 }
 
 OutputDir::OutputDir(const Study& study, const Shard& shard, std::uint64_t total, fs::path dir)
@@ -57,6 +66,8 @@ std::uint64_t OutputDir::prepare(bool resume) {
       throw OutputDirError("--out " + d + " holds results of a different study (" + old_hash + ", this study is " +
                            hash_text(study_.hash) + "); choose another --out folder, or delete " + d +
                            " to replace them");
+    require_sampling_scheme(old, "--out " + d, "resuming would mix two sample sets; run into another --out folder, or delete " +
+                                                   d + " to start over");
     const nlohmann::json old_shard = old.contains("shard") ? old["shard"] : nlohmann::json();
     const std::string old_shard_text =
         old_shard.is_object() ? std::to_string(old_shard.value("index", 0)) + "/" + std::to_string(old_shard.value("count", 1)) : "0/1";

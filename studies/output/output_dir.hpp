@@ -1,12 +1,12 @@
 #pragma once
 // The output folder of a study run: DIR/study.json (the resolved study, its hash, the spinfin
-// version, the shard) and DIR/results.csv (header, then one line per sample in index order).
+// version, the sampling scheme, the shard) and DIR/results.csv (header, then one line per sample in index order).
 //
 // prepare() decides, before anything is written, whether DIR may be used:
 //   - missing or empty DIR (scratch files aside: the lock, stale *.tmp): a fresh run;
-//   - DIR of the same study and shard with --resume: continue after the last complete row
+//   - DIR of the same study, sampling scheme and shard with --resume: continue after the last complete row
 //     (a partial last line left by a crash is cut off first);
-//   - anything else (another study, another shard, not a spinfin folder, or the same study
+//   - anything else (another study, another sampling scheme, another shard, not a spinfin folder, or the same study
 //     without --resume) is refused with OutputDirError saying how to proceed; nothing is touched.
 // study.json is written through a temporary file and a rename, so it is never half-written;
 // results.csv is appended and flushed chunk by chunk, so a crash loses at most the rows in flight,
@@ -30,6 +30,11 @@ inline constexpr const char* kResultsFile = "results.csv";
 
 // The study.json document of a run of `study` (shard omitted when unsharded).
 nlohmann::ordered_json study_record(const Study& study, const Shard& shard, std::uint64_t total);
+
+// Throws OutputDirError unless the study.json `record` of folder `dir` names this spinfin's
+// sampling scheme (design.hpp kSamplingScheme; absent: 1, written before it was recorded);
+// `remedy` says what to do instead.
+void require_sampling_scheme(const nlohmann::json& record, const std::string& dir, const std::string& remedy);
 
 class OutputDir final : public LineSink {
  public:
