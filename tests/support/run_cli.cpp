@@ -20,20 +20,23 @@ std::string slurp(const std::filesystem::path& p) {
 }
 
 CliResult run_shell(const std::string& prefix, const std::string& args) {
+  return run_command(prefix + std::string(SPINFIN_EXE) + " " + args);
+}
+}  // namespace
+
+CliResult run_command(const std::string& command) {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("spinfin-cli-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto out = dir / "out.txt", err = dir / "err.txt";
-  const std::string command = prefix + std::string(SPINFIN_EXE) + " " + args + " >" + out.string() +
-                              " 2>" + err.string() + " </dev/null";
-  const int status = std::system(command.c_str());
+  const std::string full = command + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const int status = std::system(full.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   r.out = slurp(out);
   r.err = slurp(err);
   return r;
 }
-}  // namespace
 
 CliResult run_cli(const std::string& args) { return run_shell("", args); }
 

@@ -18,6 +18,9 @@ CliResult run_cli(const std::string& args);
 // a full disk fails with ENOSPC.
 CliResult run_cli_with_file_limit(const std::string& args, int max_file_kib);
 
+// Any shell command (a script of the repository), captured the same way.
+CliResult run_command(const std::string& command);
+
 // Path of a file in the source tree, e.g. source_path("configs/vehicles/x.json").
 std::string source_path(const std::string& relative);
 

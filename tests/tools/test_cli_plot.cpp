@@ -296,9 +296,7 @@ TEST_F(CliPlot, LabelsCarryUnitsFromColumnNames) {
                   "speed (m/s)|Mach|fin layout");
 }
 
-TEST_F(CliPlot, EndToEndConeStudyWhenStudyCommandExists) {
-  if (run_cli("--help").out.find("\n  study ") == std::string::npos)  // its line under Subcommands:
-    GTEST_SKIP() << "this build has no `spinfin study` (branch h/study not merged yet)";
+TEST_F(CliPlot, EndToEndConeStudy) {
   const std::string out = dir() + "/cone";
   const CliResult study = run_cli("study " + source_path("configs/studies/default.json") + " --out " + out + " --quiet");
   ASSERT_EQ(study.exit_code, 0) << study.err;

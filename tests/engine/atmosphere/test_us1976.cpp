@@ -140,8 +140,10 @@ TEST(Us1976, TableIIISpeedOfSoundAndViscosity) {
 // equations (eq. 50: C = sqrt(gamma R* T_M / M0); eq. 51: mu = beta T^1.5 / (T + S)) applied
 // to the printed Table I temperature (below 80 km T = T_M).
 TEST(Us1976, SpeedOfSoundAndViscosityFromTableTemperature) {
+  int evaluated = 0;
   for (const TableRow& row : kTableI) {
     if (std::isnan(row.t) || row.z > 80000.0) continue;
+    ++evaluated;
     const State s = us1976(row.z);
     const double a = std::sqrt(1.4 * 8314.32 / 28.9644 * row.t);
     const double mu = 1.458e-6 * std::pow(row.t, 1.5) / (row.t + 110.4);
@@ -149,6 +151,7 @@ TEST(Us1976, SpeedOfSoundAndViscosityFromTableTemperature) {
     EXPECT_NEAR(s.speed_of_sound, a, 1e-5 * a) << row.z;
     EXPECT_NEAR(s.viscosity, mu, 1e-5 * mu) << row.z;
   }
+  EXPECT_EQ(evaluated, 24);  // the 26 rows but 85 km (T not compared) and 86 km (above 80 km)
 }
 
 TEST(Us1976, MolecularWeightCorrectionAbove80km) {

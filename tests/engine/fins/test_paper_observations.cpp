@@ -82,6 +82,7 @@ TEST(PaperObservations, CosTwoPhiTermIsSmallAgainstSinTwoPhi) {
   // the sharp cone. At low alpha on the blunt cone the large cross-flow (~4 alpha) against the
   // small pressure asymmetry makes Cl_phi2 comparable; asserted as found (ratio > 1).
   skipped.clear();
+  int evaluated = 0;
   for (WindwardModel w : {kDefault, kConical})
     for (double eta : {0.017, 0.25}) {
       const Case c = paper_case(eta, w);
@@ -93,12 +94,14 @@ TEST(PaperObservations, CosTwoPhiTermIsSmallAgainstSinTwoPhi) {
           note_skip(a);
           continue;
         }
+        ++evaluated;
         const double ratio = r->cl_phi1 / std::abs(r->cl_phi2);
         const double bound = eta < 0.1 ? sharp_bound : (a < blunt_from ? 1.0 : 5.0);
         EXPECT_GT(ratio, bound) << windward_model_name(w) << " eta " << eta << " alpha " << a;
       }
     }
   if (!skipped.empty()) RecordProperty("skipped_alpha_deg", skipped);
+  EXPECT_EQ(evaluated, 2 * 2 * 9);  // every case today: a body-model failure (skipped above) fails here
 }
 
 TEST(PaperObservations, BluntInducedTermsNearlyIndependentOfCant) {
@@ -109,6 +112,7 @@ TEST(PaperObservations, BluntInducedTermsNearlyIndependentOfCant) {
   //           0.79 (20): the windward fin nears its planar-shock detachment at 16-20 deg.
   // Bounds: within 20% (conical) and 25% (default) over 6-20 deg. The sharp cone's dependence
   // is larger (conical 1.55, default 1.25 at 8 deg), consistent with "particularly".
+  int evaluated = 0;
   for (WindwardModel w : {kDefault, kConical}) {
     const double bound = w == kConical ? 0.20 : 0.25;
     const Case blunt = paper_case(0.25, w);
@@ -116,6 +120,7 @@ TEST(PaperObservations, BluntInducedTermsNearlyIndependentOfCant) {
       const auto r0 = roll_at(blunt, a, 0.0);
       const auto r1 = roll_at(blunt, a, kLargestCant);
       if (!r0 || !r1) continue;
+      ++evaluated;
       EXPECT_LT(std::abs(r1->cl_phi1 / r0->cl_phi1 - 1.0), bound) << windward_model_name(w) << " alpha " << a;
     }
     const Case sharp = paper_case(0.017, w);
@@ -125,11 +130,13 @@ TEST(PaperObservations, BluntInducedTermsNearlyIndependentOfCant) {
     ASSERT_TRUE(b0 && b1);
     EXPECT_GT(std::abs(s1->cl_phi1 / s0->cl_phi1 - 1.0), std::abs(b1->cl_phi1 / b0->cl_phi1 - 1.0));
   }
+  EXPECT_EQ(evaluated, 2 * 8);  // every case today (see above)
 }
 
 TEST(PaperObservations, InducedRollGrowsWithIncidenceFromZero) {
   // Paper: the induced terms "vanish for angle of attack equal to zero" and "all coefficients
   // increase with increasing angle of attack".
+  int evaluated = 0;
   for (WindwardModel w : {kDefault, kConical})
   for (double eta : {0.017, 0.25}) {
     const Case c = paper_case(eta, w);
@@ -141,10 +148,12 @@ TEST(PaperObservations, InducedRollGrowsWithIncidenceFromZero) {
     for (double a = 4.0; a <= 20.0; a += 2.0) {
       const auto r = roll_at(c, a, kLargestCant);
       if (!r) continue;
+      ++evaluated;
       EXPECT_GT(r->cl_phi1, last) << "eta " << eta << " alpha " << a;
       last = r->cl_phi1;
     }
   }
+  EXPECT_EQ(evaluated, 2 * 2 * 9);  // every case today (see above)
 }
 
 TEST(PaperObservations, BluntInducedRollExceedsCantRollAboveAboutTwelveDegrees) {
@@ -152,6 +161,7 @@ TEST(PaperObservations, BluntInducedRollExceedsCantRollAboveAboutTwelveDegrees) 
   // induced roll moment exceeds the fin cant moment". At delta_c = 10 deg, Cl_phi1 / cl_cant:
   // conical 0.72 (10 deg), 0.96 (12), 1.22 (14); default 0.79 (10), 1.03 (12), 1.28 (14):
   // crossover 12-14 deg (conical), at 12 deg (default). Below at 10, above from 14 in both.
+  int evaluated = 0;
   for (WindwardModel w : {kDefault, kConical}) {
     const Case blunt = paper_case(0.25, w);
     const auto low = roll_at(blunt, 10.0, kLargestCant);
@@ -160,9 +170,11 @@ TEST(PaperObservations, BluntInducedRollExceedsCantRollAboveAboutTwelveDegrees) 
     for (double a = 14.0; a <= 20.0; a += 2.0) {
       const auto r = roll_at(blunt, a, kLargestCant);
       if (!r) continue;
+      ++evaluated;
       EXPECT_GT(r->cl_phi1, r->cl_cant) << windward_model_name(w) << " alpha " << a;
     }
   }
+  EXPECT_EQ(evaluated, 2 * 4);  // every case today (see above)
 }
 
 TEST(PaperObservations, CantCoefficientFallsAtHighIncidence) {

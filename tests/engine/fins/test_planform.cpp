@@ -19,16 +19,19 @@ TEST(Planform, RectangularFinFollowsTheTipConeFormula) {
   // Anderson, Aircraft Performance and Design (1999) eq. 2.18c (after Hoerner & Borst):
   // CN_alpha = (4 / beta) (1 - 1 / (2 beta A)) while the tip Mach cones do not interact; a fin
   // on its image plane is a wing of A = 2 s / c, so N / (4 / beta) = area (1 - c / (4 beta s)).
+  int evaluated = 0;
   for (double s_over_c : {0.5, 1.0, 2.0})
     for (double mach : {1.6, 2.0, 3.0, 5.0, 10.0}) {
       const Planform p{0.2, 0.2, 0.2 * s_over_c, 0.0};
       const double beta = beta_of(mach);
       if (!linear_theory_holds(p, beta)) continue;
+      ++evaluated;
       const double expected = 1.0 - 0.2 / (4.0 * beta * p.span);
       EXPECT_VALIDATED(linear_integrals(p, 0.5, beta).normal / p.area(), expected, 1e-6,
                        "rectangular fin CN_alpha / (4/beta), s/c " + std::to_string(s_over_c) + ", M " + std::to_string(mach),
                        "Anderson, Aircraft Performance and Design, eq. 2.18c, A = 2s/c (fin + image)");
     }
+  EXPECT_EQ(evaluated, 15);  // linear theory holds in all 3 x 5 cases
 }
 
 TEST(Planform, RectangularTipLoadingMatchesTheConicalTipSolution) {
@@ -144,9 +147,11 @@ TEST(PlanformLoading, InterpolatesLinearTheoryOverMach) {
   // fin is within 1e-4 of direct evaluation between nodes.
   for (const Planform& p : {Planform{0.2, 0.2, 0.15, 0.0}, Planform{0.25, 0.1, 0.15, deg_to_rad(35.0)}}) {
     const PlanformLoading table(p, 0.5);
+    int evaluated = 0;
     for (double mach : {2.1, 2.7, 3.9, 6.3, 11.0}) {
       const double beta = beta_of(mach);
       if (!linear_theory_holds(p, beta)) continue;
+      ++evaluated;
       const PlanformIntegrals direct = linear_integrals(p, 0.5, beta);
       const PlanformLoading::ThreeD t = table.three_d(mach);
       EXPECT_TRUE(t.within_validity);
@@ -154,6 +159,7 @@ TEST(PlanformLoading, InterpolatesLinearTheoryOverMach) {
       EXPECT_NEAR(t.integrals.roll_moment / direct.roll_moment, 1.0, 1e-4) << mach;
       EXPECT_NEAR(t.integrals.roll_damping / direct.roll_damping, 1.0, 1e-4) << mach;
     }
+    EXPECT_EQ(evaluated, 5);  // linear theory holds at all five Mach numbers
     // Below the limit: held at the limit and flagged.
     const PlanformLoading::ThreeD low = table.three_d(0.9 * table.minimum_mach());
     const PlanformLoading::ThreeD edge = table.three_d(table.minimum_mach());

@@ -37,14 +37,17 @@ TEST(TaylorMaccoll, SlenderConeLimit) {
 TEST(TaylorMaccoll, DirectAndInverseProblemsAgree) {
   // Second method: the inverse problem (cone angle from shock angle, one integration) must
   // return the direct problem's half-angle.
+  int evaluated = 0;
   for (double mach : {1.5, 3.0, 7.0, 20.0})
     for (double deg : {2.0, 10.0, 25.0}) {
       const ConeFlow direct = taylor_maccoll(mach, deg_to_rad(deg));
       if (direct.status == Status::detached) continue;
+      ++evaluated;
       const ConeFlow inverse = cone_from_shock_angle(mach, direct.shock_angle);
       EXPECT_NEAR(rad_to_deg(inverse.half_angle), deg, 1e-8) << mach << " " << deg;
       EXPECT_NEAR(inverse.surface_pressure_ratio, direct.surface_pressure_ratio, 1e-9);
     }
+  EXPECT_EQ(evaluated, 12);  // all attached: a false detachment fails here
 }
 
 TEST(TaylorMaccoll, ShockRayMatchesObliqueShockJump) {

@@ -41,10 +41,12 @@ const char* kSp3007 = "NASA SP-3007 (Sims 1964) Table 2, via Nurozen/RocketWrigh
 
 TEST(YawedCone, Sp3007Table2EveryCell) {
   double worst = 0.0;
+  int evaluated = 0;
   for (std::size_t i = 0; i < kSimsMach.size(); ++i) {
     for (int k = 0; k < 12; ++k) {
       const double expected = kSimsCnAlpha[i][k];
-      if (expected == 0.0) continue;
+      if (expected == 0.0) continue;  // not printed (detached)
+      ++evaluated;
       const double angle = 2.5 * (k + 1);
       const YawedCone y = yawed_cone(kSimsMach[i], deg_to_rad(angle));
       SCOPED_TRACE(testing::Message() << "M " << kSimsMach[i] << ", " << angle << " deg");
@@ -53,6 +55,7 @@ TEST(YawedCone, Sp3007Table2EveryCell) {
       worst = std::max(worst, std::abs(y.normal_force_slope / expected - 1.0));
     }
   }
+  EXPECT_EQ(evaluated, 190);  // every printed cell
   // The worst cell over the 190 printed ones, as one validation record.
   EXPECT_VALIDATED(worst, 0.0, 2e-4, "yawed cone: worst relative CN_alpha error over Table 2 (190 cells)", kSp3007);
 }
