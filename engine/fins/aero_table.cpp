@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/core/fnv1a.hpp"
 #include "engine/core/units.hpp"
 #include "spinfin/version.hpp"
 
@@ -32,15 +33,6 @@ void require_grid(const std::vector<double>& v, const char* name) {
     if (i > 0 && !(v[i] > v[i - 1]))
       throw std::invalid_argument(std::string("aero table: grid '") + name + "' is not strictly increasing");
   }
-}
-
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
 }
 
 // Cell index and weight on a sorted grid, clamped to its ends.
@@ -119,7 +111,9 @@ std::uint64_t AeroTable::hash_of(const TableInputs& in, const TableGrid& g) {
   list("alpha", g.alpha);
   list("cant", g.cant);
   s << "roll " << g.roll_count << '\n';
-  return fnv1a(s.str());
+  // The basis is FNV's offset basis 14695981039346656037 with its last digit lost, as the table
+  // hash has always been computed: kept so that existing table files and printed hashes stay.
+  return fnv1a64(s.str(), 1469598103934665603ULL);
 }
 
 std::size_t AeroTable::offset(int im, int ia, int ic, int ir) const {

@@ -16,7 +16,7 @@
 #include "engine/fins/fits.hpp"
 #include "studies/kinds/kinds.hpp"
 #include "studies/spec/spec_error.hpp"
-#include "studies/scenario/vehicle_aero.hpp"
+#include "studies/scenario/vehicle_json.hpp"
 
 namespace spinfin::studies {
 
@@ -95,14 +95,14 @@ class FinsEvaluator final : public Evaluator {
     if (!sample.contains("vehicle")) throw std::invalid_argument("input 'vehicle' is missing");
     const body::EntropyModel entropy = entropy_of(sample);
     const VehicleSpec vehicle = parse_vehicle(sample.at("vehicle"), "vehicle");
-    FinModelOptions model;
+    vehicle::FinModelOptions model;
     model.entropy = entropy;
     if (auto it = sample.find("reynolds_per_m"); it != sample.end() && !it->is_null())
       model.reynolds_per_metre = number_input(sample, "reynolds_per_m");
     const auto in = ctx.cache.get_or_build<fins::TableInputs>(
         cache_key("fin_table_inputs", {vehicle.canonical, body::entropy_model_name(entropy),
                                        model.reynolds_per_metre ? *model.reynolds_per_metre : -1.0}),
-        [&] { return fin_table_inputs(vehicle, model); });
+        [&] { return vehicle::fin_table_inputs(vehicle, model); });
 
     const double alpha = deg_to_rad(alpha_deg), cant = deg_to_rad(cant_deg);
     const fins::RollFlow flow = in->flow.at(mach, alpha);
@@ -139,7 +139,7 @@ class FinsEvaluator final : public Evaluator {
     const bool no_cant_roll = !(std::abs(r.cl_cant) > 1e-9 * scale);
     const double ratio = no_cant_roll ? kNoValue : std::abs(r.cl_phi1) / std::abs(r.cl_cant);
     row.values = {r.cl_cant, cl_delta_per_deg, r.cl_phi1, r.cl_phi2, ratio, r.rms_residual,
-                  at.yaw_moment, at.pitch_moment, max_cn, clp, r.cl_phi4, entropy_swallowed_fraction(vehicle, model, mach)};
+                  at.yaw_moment, at.pitch_moment, max_cn, clp, r.cl_phi4, vehicle::entropy_swallowed_fraction(vehicle, model, mach)};
     for (double& v : row.values)
       if (!std::isfinite(v)) v = kNoValue;
     row.status = worst;

@@ -167,9 +167,11 @@ FlightScenario parse_flight_scenario(const json& j, const std::string& base_dir)
   if (const json* x = top.child("resonance")) read_resonance(*x, s);
   top.finish();
   check_memory(s, tables);
-  if (tables) {
+  if (tables) {  // the tables' options complete: bad grids fail here, before any table build
     complete_cant_grid(s);
-    table_mach_grid(s, *make_atmosphere(s.atmosphere));  // bad grids fail here, before any table build
+    const auto atmosphere = make_atmosphere(s.atmosphere);
+    s.tables.fin_grid.mach = table_mach_grid(s, *atmosphere);
+    if (!s.tables.reynolds_per_metre) s.tables.reynolds_per_metre = initial_reynolds_per_metre(s, *atmosphere);
   }
   const double trim = tables ? s.tables.trim.trim_alpha : s.aero.trim.trim_alpha;
   if (s.config.resonance.reference_alpha == 0.0) s.config.resonance.reference_alpha = std::abs(trim);

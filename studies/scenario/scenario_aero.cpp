@@ -10,7 +10,7 @@ namespace spinfin::studies::scenario_json {
 namespace {
 
 void read_aero_tables(Reader& r, const std::string& base_dir, FlightScenario& s) {
-  TableAeroOptions& t = s.tables;
+  vehicle::TableAeroOptions& t = s.tables;
   const std::string fins = r.text("fins", "nonlinear", {"nonlinear", "cant_only", "none"});
   t.with_fins = fins != "none";
   t.fins = fins == "cant_only" ? flight::FinModelMode::cant_only : flight::FinModelMode::full;

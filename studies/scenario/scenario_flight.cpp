@@ -6,7 +6,7 @@ namespace spinfin::studies {
 
 flight::FlightResult fly_scenario(const FlightScenario& s, SharedCache* shared) {
   const auto atmosphere = make_atmosphere(s.atmosphere);
-  const auto aero = make_aero(s, *atmosphere, "", 0, shared);
+  const auto aero = make_aero(s, "", 0, shared);
   return flight::fly(s.config, *aero, *atmosphere);
 }
 

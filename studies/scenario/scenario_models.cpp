@@ -1,16 +1,39 @@
-// From a parsed scenario to the flight's models: the tables' Mach grid, the aerodynamic model
-// (linear, or body + fin tables, shared through a study's cache) and the atmosphere.
+// From a parsed scenario to the flight's models: the tables' grids and Reynolds number (decided
+// here, stored by parse_flight_scenario), the aerodynamic model (linear, or the engine's table
+// aerodynamics with a study's cache as its table store) and the atmosphere.
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
+#include "engine/core/units.hpp"
 #include "engine/flight/us1976_atmosphere.hpp"
 #include "studies/run/shared_cache.hpp"
-#include "studies/scenario/flight_table_aero.hpp"
 #include "studies/scenario/scenario_readers.hpp"
 
 namespace spinfin::studies {
 
 using scenario_json::fail;
 using nlohmann::json;
+
+std::vector<double> geometric_grid(double lo, double hi, int n) {
+  if (n <= 1 || !(hi > lo)) return {lo};
+  std::vector<double> g(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    g[static_cast<std::size_t>(i)] = lo * std::pow(hi / lo, static_cast<double>(i) / (n - 1));
+  return g;
+}
+
+std::vector<double> default_alpha_grid(double alpha_max_rad) {
+  static const double deg[] = {0, 1, 2, 4, 6, 9, 12, 16, 20, 25, 30, 40, 50, 60, 70, 80};
+  const double top = std::min(alpha_max_rad, deg_to_rad(80.0));
+  std::vector<double> g;
+  for (double a : deg) {
+    const double r = deg_to_rad(a);
+    if (r < top - 1e-9) g.push_back(r);
+  }
+  g.push_back(top);
+  return g;
+}
 
 std::vector<double> table_mach_grid(const FlightScenario& s, const flight::Atmosphere& atmosphere) {
   const flight::LaunchPoint& launch = s.config.initial.launch;
@@ -52,11 +75,8 @@ std::vector<double> table_mach_grid(const FlightScenario& s, const flight::Atmos
   return geometric_grid(lo, hi, s.mach_nodes);
 }
 
-// rho V / mu at the launch point: the Reynolds number of the fin table's surface flow unless the
-// scenario gives /aero/reynolds_per_m (one per table; the trajectory CSV prints the flight's own
-// beside the swallowed fraction the table used).
-// Vacuum (a constant zero-density test atmosphere): unset, the surface flow's default.
-std::optional<double> initial_reynolds_per_metre(const FlightScenario& s, const flight::Atmosphere& atmosphere) {
+std::optional<double> scenario_json::initial_reynolds_per_metre(const FlightScenario& s,
+                                                                const flight::Atmosphere& atmosphere) {
   const flight::LaunchPoint& launch = s.config.initial.launch;
   const flight::AtmosphereSample air = atmosphere.sample(launch.altitude_m);
   const double re = air.density_kg_m3 * launch.speed_m_s / flight::air_viscosity(air);
@@ -64,21 +84,36 @@ std::optional<double> initial_reynolds_per_metre(const FlightScenario& s, const 
   return re;
 }
 
-std::unique_ptr<flight::AeroModel> make_aero(const FlightScenario& s, const flight::Atmosphere& atmosphere,
-                                             const std::string& cache_dir, int threads, SharedCache* shared) {
+namespace {
+
+// A study's SharedCache as the engine's table store: one body table and one fin table per key
+// for all samples.
+class SharedTableStore final : public vehicle::TableStore {
+ public:
+  explicit SharedTableStore(SharedCache& cache) : cache_(cache) {}
+  std::shared_ptr<const flight::TabulatedBodyAero> body_table(
+      std::uint64_t key, const std::function<flight::TabulatedBodyAero()>& build) override {
+    return cache_.get_or_build<flight::TabulatedBodyAero>(key, build);
+  }
+  std::shared_ptr<const fins::AeroTable> fin_table(std::uint64_t key,
+                                                   const std::function<fins::AeroTable()>& build) override {
+    return cache_.get_or_build<fins::AeroTable>(key, build);
+  }
+
+ private:
+  SharedCache& cache_;
+};
+
+}  // namespace
+
+std::unique_ptr<flight::AeroModel> make_aero(const FlightScenario& s, const std::string& cache_dir, int threads,
+                                             SharedCache* shared) {
   if (s.aero_model != "tables") return std::make_unique<flight::LinearAero>(s.aero);
-  TableAeroOptions t = s.tables;
-  t.fin_grid.mach = table_mach_grid(s, atmosphere);
-  if (!t.reynolds_per_metre) t.reynolds_per_metre = initial_reynolds_per_metre(s, atmosphere);
+  vehicle::TableAeroOptions t = s.tables;
   if (t.cache_dir.empty()) t.cache_dir = cache_dir;
-  if (!shared) return std::make_unique<TableAero>(*s.vehicle, t, threads);
-  const VehicleSpec& v = *s.vehicle;
-  auto body = shared->get_or_build<flight::TabulatedBodyAero>(body_table_key(v, t),
-                                                               [&] { return build_body_table(v, t); });
-  std::shared_ptr<const fins::AeroTable> fin_table;
-  if (t.with_fins)
-    fin_table = shared->get_or_build<fins::AeroTable>(fin_table_key(v, t), [&] { return build_fin_table(v, t, threads); });
-  return std::make_unique<TableAero>(v, std::move(body), std::move(fin_table), t);
+  if (!shared) return vehicle::table_aero(*s.vehicle, t, nullptr, threads);
+  SharedTableStore store(*shared);
+  return vehicle::table_aero(*s.vehicle, t, &store, threads);
 }
 
 std::unique_ptr<flight::Atmosphere> make_atmosphere(const AtmosphereChoice& a) {

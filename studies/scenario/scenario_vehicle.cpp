@@ -107,6 +107,7 @@ void read_vehicle_file(const json& j, const std::string& base_dir, const json* o
     const json cg = *v.mass.cg_from_nose_calibers;
     fail(source.pointer("/cg_from_nose_calibers"), r.str(), &cg);
   }
+  s.tables.moment_reference_calibers = *v.mass.cg_from_nose_calibers;
   flight::MassProperties& m = s.config.mass;
   m.mass_kg = *v.mass.mass_kg;
   m.axial_inertia = *v.mass.ix_kg_m2;

@@ -9,8 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/body/sphere_cone.hpp"
-#include "engine/fins/fin_panel.hpp"
-#include "engine/fins/fin_set.hpp"
+#include "engine/vehicle/vehicle.hpp"
 
 namespace spinfin::studies {
 
@@ -25,15 +24,13 @@ struct MassProperties {
   std::optional<double> trim_angle;                // rad, aerodynamic nonrolling trim angle
 };
 
-struct VehicleSpec {
+// The engine's vehicle (geometry, fins, windward model: engine/vehicle/vehicle.hpp) and what only
+// the file carries.
+struct VehicleSpec : vehicle::Vehicle {
   std::string name;
   std::string description;
-  body::SphereCone geometry;    // base_radius in metres
-  fins::FinSet fins;             // station and axial arm resolved (never < 0 / missing); planform
-                                 // fins carry their PlanformLoading (area, arms derived)
   MassProperties mass;
-  fins::WindwardModel windward = fins::WindwardModel::shock_expansion;
-  std::string canonical;         // normalized JSON text of the whole description (for hashes)
+  std::string canonical;  // normalized JSON text of the whole description (for hashes)
 };
 
 // `where` names the source in error messages (a file path). Throws std::invalid_argument with

@@ -4,16 +4,6 @@
 
 namespace spinfin::studies {
 
-std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t basis) {
-  constexpr std::uint64_t kPrime = 0x100000001b3ULL;  // FNV-1a 64 prime (Fowler, Noll, Vo)
-  std::uint64_t h = basis;
-  for (const char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
-    h *= kPrime;
-  }
-  return h;
-}
-
 std::uint64_t json_hash(const nlohmann::json& j) { return fnv1a64(j.dump()); }
 
 std::string hash_text(std::uint64_t h) {

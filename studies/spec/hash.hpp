@@ -1,16 +1,17 @@
 #pragma once
-// FNV-1a 64-bit: a small, fully specified hash used to fingerprint a resolved study (resume and
-// merge refuse outputs of a different study) and to key shared caches. Not cryptographic: it
-// guards against accidents (an edited study file), not adversaries.
+// Fingerprints of a resolved study (resume and merge refuse outputs of a different study) and
+// keys of shared caches: FNV-1a 64 (engine/core/fnv1a.hpp) of canonical JSON.
 #include <cstdint>
 #include <string>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
 
+#include "engine/core/fnv1a.hpp"
+
 namespace spinfin::studies {
 
-std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t basis = 0xcbf29ce484222325ULL);
+using spinfin::fnv1a64;  // engine/core/fnv1a.hpp
 
 // Hash of the canonical dump of `j` (nlohmann::json keeps object keys sorted, numbers are
 // written in shortest round-trip form, so equal documents give equal bytes).

@@ -10,8 +10,9 @@
 
 #include "engine/core/units.hpp"
 #include "engine/fins/fits.hpp"
+#include "engine/vehicle/vehicle.hpp"
 #include "studies/output/output_lock.hpp"
-#include "studies/scenario/vehicle_aero.hpp"
+#include "studies/scenario/vehicle_json.hpp"
 #include "tests/studies/study_test_support.hpp"
 #include "tests/support/cli_expect.hpp"
 #include "tests/support/validation.hpp"
@@ -30,7 +31,7 @@ TEST(CliFins, PrintsTheEnginesPairCoefficients) {
   const auto j = expect_json("fins --vehicle " + vehicle + " --mach 10 --alpha 12 --cant 10 --roll 30", kFinsKeys);
   ASSERT_FALSE(j.empty());
   // Independent path: the engine called directly on the parsed vehicle.
-  const fins::TableInputs in = studies::fin_table_inputs(studies::load_vehicle(vehicle));
+  const fins::TableInputs in = vehicle::fin_table_inputs(studies::load_vehicle(vehicle));
   const fins::RollFlow flow = in.flow.at(10.0, deg_to_rad(12.0));
   const fins::PairRoll r = fins::roll_coefficients(in.fins, flow, 10.0, deg_to_rad(10.0), 72, in.options);
   EXPECT_NEAR(j["cl_cant"].get<double>(), r.cl_cant, 1e-15);
@@ -65,7 +66,7 @@ TEST(CliFins, PrintsTheEnginesPairCoefficients) {
   // per cent of its entropy layer at the base; the engine's own number, and more with a lower
   // Reynolds number (thicker boundary layer), all of it with sharp entropy.
   const double f = j["entropy_swallowed_fraction"].get<double>();
-  EXPECT_EQ(f, studies::entropy_swallowed_fraction(studies::load_vehicle(vehicle), {}, 10.0));
+  EXPECT_EQ(f, vehicle::entropy_swallowed_fraction(studies::load_vehicle(vehicle), {}, 10.0));
   EXPECT_GT(f, 0.0);
   EXPECT_LT(f, 0.1);
   const std::string base = "fins --vehicle " + vehicle + " --mach 10 --alpha 12 --cant 10";

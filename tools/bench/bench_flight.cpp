@@ -8,8 +8,8 @@
 #include "engine/flight/composite_aero.hpp"
 #include "engine/flight/fly.hpp"
 #include "engine/flight/us1976_atmosphere.hpp"
+#include "engine/vehicle/table_aero.hpp"
 #include "studies/scenario/flight_scenario.hpp"
-#include "studies/scenario/flight_table_aero.hpp"
 
 #include <filesystem>
 #include <memory>
@@ -110,7 +110,7 @@ const TableCase& table_case() {
     TableCase t;
     const auto path = std::filesystem::path(__FILE__).parent_path() / "../../configs/scenarios/paper-two-fin-nonlinear.json";
     t.scenario = spinfin::studies::load_flight_scenario(path.string());
-    t.aero = spinfin::studies::make_aero(t.scenario, t.air, "", 0);
+    t.aero = spinfin::studies::make_aero(t.scenario, "", 0);
     return t;
   }();
   return c;
@@ -148,9 +148,9 @@ BENCHMARK(BM_TrajectoryTables)->Unit(benchmark::kMillisecond)->Iterations(1);
 // derivatives of both pressure models and one first-order yawed-cone solution.
 void BM_BodyTableBuild(benchmark::State& state) {
   const TableCase& tc = table_case();
-  spinfin::studies::TableAeroOptions t = tc.scenario.tables;
+  spinfin::vehicle::TableAeroOptions t = tc.scenario.tables;
   t.fin_grid.mach = spinfin::studies::geometric_grid(1.5, 23.4, 9);
-  for (auto _ : state) benchmark::DoNotOptimize(spinfin::studies::build_body_table(*tc.scenario.vehicle, t));
+  for (auto _ : state) benchmark::DoNotOptimize(spinfin::vehicle::build_body_table(*tc.scenario.vehicle, t));
   state.counters["nodes"] = static_cast<double>(t.fin_grid.mach.size() * t.fin_grid.alpha.size());
 }
 BENCHMARK(BM_BodyTableBuild)->Unit(benchmark::kMillisecond);

@@ -12,16 +12,17 @@
 #include "engine/core/units.hpp"
 #include "engine/fins/aero_table.hpp"
 #include "engine/fins/fits.hpp"
+#include "engine/vehicle/vehicle.hpp"
 #include "studies/output/output_lock.hpp"
-#include "studies/scenario/vehicle_aero.hpp"
+#include "studies/scenario/vehicle_json.hpp"
 #include "studies/spec/limits.hpp"
 #include "tools/spinfin/cli_options.hpp"
 
 namespace spinfin::cli {
 namespace {
 
-studies::FinModelOptions model_options(const FinModelArgs& m) {
-  studies::FinModelOptions o;
+vehicle::FinModelOptions model_options(const FinModelArgs& m) {
+  vehicle::FinModelOptions o;
   if (!m.windward.empty()) o.windward = fins::windward_model_from_name(m.windward);
   o.entropy = *body::entropy_model_from_name(m.entropy);
   o.reynolds_per_metre = m.reynolds_per_m;
@@ -29,7 +30,7 @@ studies::FinModelOptions model_options(const FinModelArgs& m) {
 }
 
 fins::TableInputs inputs_from(const FinModelArgs& m) {
-  return studies::fin_table_inputs(studies::load_vehicle(m.vehicle), model_options(m));
+  return vehicle::fin_table_inputs(studies::load_vehicle(m.vehicle), model_options(m));
 }
 
 
@@ -196,7 +197,7 @@ void register_fins(CLI::App& app) {
     j["windward"] = fins::windward_model_name(in.options.windward);
     j["fins"] = fin_geometry(in, flow, roll);
     j["entropy_swallowed_fraction"] = number_or_null(
-        studies::entropy_swallowed_fraction(studies::load_vehicle(o->model.vehicle), model_options(o->model), o->mach));
+        vehicle::entropy_swallowed_fraction(studies::load_vehicle(o->model.vehicle), model_options(o->model), o->mach));
     j["status"] = status_name(worst);
     print_json(j);
   });

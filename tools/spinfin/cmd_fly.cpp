@@ -13,6 +13,7 @@
 #include <string>
 
 #include "engine/flight/fly.hpp"
+#include "engine/vehicle/table_aero.hpp"
 #include "studies/output/output_lock.hpp"
 #include "studies/scenario/flight_output.hpp"
 #include "studies/scenario/flight_scenario.hpp"
@@ -53,11 +54,12 @@ void register_fly(CLI::App& app) {
     const studies::OutputLock lock = studies::OutputLock::folder(dir);
     const auto atmosphere = studies::make_atmosphere(s.atmosphere);
     const auto t0 = Clock::now();
-    const auto aero = studies::make_aero(s, *atmosphere, o->no_cache ? "" : o->cache_dir, o->threads);
-    if (const auto* t = dynamic_cast<const studies::TableAero*>(aero.get()))
+    const auto aero = studies::make_aero(s, o->no_cache ? "" : o->cache_dir, o->threads);
+    if (const auto* t = dynamic_cast<const vehicle::TableAero*>(aero.get())) {
+      const vehicle::FinTableFile& file = t->fin_table_file();
       std::fprintf(stderr, "spinfin fly: tables ready in %.2f s (fin table %s%s)\n", seconds_since(t0),
-                   t->cache_path().empty() ? "in memory" : (t->table_reused() ? "reused " : "built, saved "),
-                   t->cache_path().c_str());
+                   file.path.empty() ? "in memory" : (file.reused ? "reused " : "built, saved "), file.path.c_str());
+    }
     const auto t1 = Clock::now();
     double last = 0.0;
     const double t_end = s.config.stop.max_time_s;

@@ -9,9 +9,10 @@
 
 #include "engine/core/units.hpp"
 #include "engine/fins/fits.hpp"
+#include "engine/vehicle/vehicle.hpp"
 #include "studies/kinds/evaluator.hpp"
 #include "studies/spec/spec.hpp"
-#include "studies/scenario/vehicle_aero.hpp"
+#include "studies/scenario/vehicle_json.hpp"
 #include "tests/studies/study_test_support.hpp"
 #include "tests/support/run_cli.hpp"
 
@@ -45,7 +46,7 @@ TEST(FinsEvaluator, MatchesTheEngineCalledDirectly) {
   SharedCache cache;
   const Row r = run(json{{"mach", 10}, {"alpha_deg", 8}, {"cant_deg", 2}, {"roll_deg", 30}, {"vehicle", v}}, cache);
   // Second path: the engine as `spinfin fins` calls it.
-  const fins::TableInputs in = fin_table_inputs(parse_vehicle(v));
+  const fins::TableInputs in = vehicle::fin_table_inputs(parse_vehicle(v));
   const fins::RollFlow flow = in.flow.at(10.0, deg_to_rad(8.0));
   const double cant = deg_to_rad(2.0);
   const fins::PairRoll p = fins::roll_coefficients(in.fins, flow, 10.0, cant, 72, in.options);
@@ -133,7 +134,7 @@ TEST(FinsEvaluator, ReportsTheSwallowedEntropyFractionAndTakesAReynoldsNumber) {
   SharedCache cache;
   const json base{{"mach", 10}, {"alpha_deg", 8}, {"cant_deg", 2}, {"vehicle", v}};
   const Row r = run(base, cache);
-  EXPECT_DOUBLE_EQ(r.values[column("entropy_swallowed_fraction")], entropy_swallowed_fraction(parse_vehicle(v), {}, 10.0));
+  EXPECT_DOUBLE_EQ(r.values[column("entropy_swallowed_fraction")], vehicle::entropy_swallowed_fraction(parse_vehicle(v), {}, 10.0));
   json low = base;
   low["reynolds_per_m"] = 1e5;
   const Row l = run(low, cache);

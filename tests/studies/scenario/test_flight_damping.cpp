@@ -10,9 +10,9 @@
 
 #include "engine/flight/fly.hpp"
 #include "engine/flight/table_fin_aero.hpp"
+#include "engine/vehicle/table_aero.hpp"
 #include "studies/scenario/flight_output.hpp"
 #include "studies/scenario/flight_scenario.hpp"
-#include "studies/scenario/flight_table_aero.hpp"
 #include "studies/scenario/scenario_flight.hpp"
 #include "tests/support/run_cli.hpp"
 
@@ -51,15 +51,14 @@ TEST(FlightDamping, ShippedTableScenariosFlyTheModelsDamping) {
 TEST(FlightDamping, RowsApplyTheFinTablesClpAndTheBodyTablesCmq) {
   const FlightScenario s = parse_flight_scenario(small_four_fin());
   const auto atmosphere = make_atmosphere(s.atmosphere);
-  const auto aero = make_aero(s, *atmosphere);
-  const auto* tables = dynamic_cast<const TableAero*>(aero.get());
+  const auto aero = make_aero(s);
+  const auto* tables = dynamic_cast<const vehicle::TableAero*>(aero.get());
   ASSERT_NE(tables, nullptr);
   const flight::FlightResult f = flight::fly(s.config, *aero, *atmosphere);
   ASSERT_GT(f.rows.size(), 10u);
   // Independent look-ups: the fin table through its own TableFinAero, the body table rebuilt.
-  TableAeroOptions t = s.tables;
-  t.fin_grid.mach = table_mach_grid(s, *atmosphere);
-  const flight::TabulatedBodyAero body = build_body_table(*s.vehicle, t);
+  const vehicle::TableAeroOptions& t = s.tables;
+  const flight::TabulatedBodyAero body = vehicle::build_body_table(*s.vehicle, t);
   const flight::TableFinAero<fins::AeroTable> fins(*tables->fin_table(), t.fins);
   for (const flight::TrajectoryRow& r : {f.rows[1], f.rows[f.rows.size() / 2], f.rows.back()}) {
     const flight::FinCoefficients fc = fins.fins(r.mach, r.alpha_total, r.roll_orientation, r.cant);

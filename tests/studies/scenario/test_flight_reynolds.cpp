@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "engine/atmosphere/us1976.hpp"
+#include "engine/vehicle/vehicle.hpp"
 #include "studies/scenario/flight_output.hpp"
 #include "studies/scenario/scenario_flight.hpp"
-#include "studies/scenario/vehicle_aero.hpp"
 #include "studies/scenario/flight_scenario.hpp"
 #include "tests/support/run_cli.hpp"
 
@@ -41,10 +41,10 @@ double us1976_reynolds(const flight::TrajectoryRow& r) {
 
 // The swallowed fraction the table assumes at `mach`: linear between its two Mach nodes.
 double table_fraction(const FlightScenario& s, double reynolds, double mach, const std::vector<double>& nodes) {
-  FinModelOptions o;
+  vehicle::FinModelOptions o;
   o.reynolds_per_metre = reynolds;
-  const double f0 = entropy_swallowed_fraction(*s.vehicle, o, nodes.front());
-  const double f1 = entropy_swallowed_fraction(*s.vehicle, o, nodes.back());
+  const double f0 = vehicle::entropy_swallowed_fraction(*s.vehicle, o, nodes.front());
+  const double f1 = vehicle::entropy_swallowed_fraction(*s.vehicle, o, nodes.back());
   return f0 + (mach - nodes.front()) / (nodes.back() - nodes.front()) * (f1 - f0);
 }
 

@@ -22,7 +22,6 @@
 #include "engine/flight/fly.hpp"
 #include "engine/flight/us1976_atmosphere.hpp"
 #include "studies/scenario/flight_scenario.hpp"
-#include "studies/scenario/vehicle_aero.hpp"
 
 namespace spinfin::studies {
 namespace {
@@ -91,12 +90,13 @@ TEST(PaperScenarios, VehicleOverridesPatchTheVehicleFile) {
 // node equals body_coefficients there.
 TEST(PaperScenarios, TableAeroMatchesBodyModelAtNodes) {
   FlightScenario s = load_flight_scenario(scenario("paper-two-fin-linear.json"));
+  const flight::Us1976Atmosphere atmosphere;
   s.mach_nodes = 2;  // small tables: Mach 1.5 and 1.1 x the entry Mach
+  s.tables.fin_grid.mach = table_mach_grid(s, atmosphere);
   s.tables.fin_grid.alpha = {0.0, deg_to_rad(5.0), deg_to_rad(10.0)};
   s.tables.fin_grid.roll_count = 12;
   s.tables.fin_grid.cant = {deg_to_rad(-5.0), deg_to_rad(5.0)};
-  const flight::Us1976Atmosphere atmosphere;
-  const auto aero = make_aero(s, atmosphere, "", 2);
+  const auto aero = make_aero(s, "", 2);
   const double mach = 1.5;  // the grid's lower node (scenario mach_min)
   const auto cones = gas::shared_cone_table();  // the slice the table used
   body::SurfaceFlow flow(s.vehicle->geometry, body::FreeStream{mach, cones->gas(), std::nullopt},
@@ -128,7 +128,7 @@ const Flown& flown(const std::string& name) {
   if (!slot) {
     slot = std::make_unique<Flown>();
     slot->scenario = load_flight_scenario(scenario(name));
-    slot->aero = make_aero(slot->scenario, us1976(), "", 2);
+    slot->aero = make_aero(slot->scenario, "", 2);
     slot->result = flight::fly(slot->scenario.config, *slot->aero, us1976());
   }
   return *slot;

@@ -1,10 +1,13 @@
-#include "studies/scenario/vehicle_aero.hpp"
+#include "engine/vehicle/vehicle.hpp"
+
+#include <memory>
 
 #include "engine/body/surface_flow.hpp"
+#include "engine/fins/body_surface_flow.hpp"
 
-namespace spinfin::studies {
+namespace spinfin::vehicle {
 
-fins::TableInputs fin_table_inputs(const VehicleSpec& vehicle, const FinModelOptions& options) {
+fins::TableInputs fin_table_inputs(const Vehicle& vehicle, const FinModelOptions& options) {
   fins::TableInputs in;
   // The fin table depends on the vehicle through its geometry (the flow identity spells it out)
   // and its fins (hashed fin by fin, axial arms from the CG included), not through mass, inertia
@@ -20,11 +23,11 @@ fins::TableInputs fin_table_inputs(const VehicleSpec& vehicle, const FinModelOpt
   return in;
 }
 
-double entropy_swallowed_fraction(const VehicleSpec& vehicle, const FinModelOptions& options, double mach) {
+double entropy_swallowed_fraction(const Vehicle& vehicle, const FinModelOptions& options, double mach) {
   const auto cones = gas::shared_cone_table();
   const body::SurfaceFlow flow(vehicle.geometry, body::FreeStream{mach, cones->gas(), options.reynolds_per_metre},
                                std::make_shared<const gas::ConeSlice>(cones->slice(mach)));
   return flow.entropy_at(options.entropy, fins::fin_station(vehicle.geometry, vehicle.fins)).swallowed_fraction;
 }
 
-}  // namespace spinfin::studies
+}  // namespace spinfin::vehicle

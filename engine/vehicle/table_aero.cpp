@@ -1,0 +1,141 @@
+#include "engine/vehicle/table_aero.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/body/body_coefficients.hpp"
+#include "engine/body/surface_flow.hpp"
+#include "engine/core/fnv1a.hpp"
+
+namespace spinfin::vehicle {
+namespace {
+
+const std::vector<double>& body_mach_grid(const TableAeroOptions& o) {
+  return o.body_mach.empty() ? o.fin_grid.mach : o.body_mach;
+}
+const std::vector<double>& body_alpha_grid(const TableAeroOptions& o) {
+  return o.body_alpha.empty() ? o.fin_grid.alpha : o.body_alpha;
+}
+
+// The fin table's surface flow: the vehicle's windward model and entropy default, the options'
+// Reynolds number.
+FinModelOptions fin_model_options(const TableAeroOptions& o) {
+  FinModelOptions m;
+  m.reynolds_per_metre = o.reynolds_per_metre;
+  return m;
+}
+
+// Body surface flow at one Mach node, its slice interpolated from the shared cone table.
+body::SurfaceFlow body_flow(const Vehicle& vehicle, double mach) {
+  const auto& cones = gas::shared_cone_table();
+  return body::SurfaceFlow(vehicle.geometry, body::FreeStream{mach, cones->gas(), std::nullopt},
+                           std::make_shared<const gas::ConeSlice>(cones->slice(mach)));
+}
+
+}  // namespace
+
+flight::TabulatedBodyAero build_body_table(const Vehicle& vehicle, const TableAeroOptions& o) {
+  const double x_ref = o.moment_reference_calibers;
+  // One SurfaceFlow and one set of small-angle derivatives per Mach node: TabulatedBodyAero
+  // visits Mach-major, so keep the last ones.
+  struct MachNode {
+    std::shared_ptr<body::SurfaceFlow> flow;
+    body::SmallAngleDerivatives small_angle;
+  };
+  MachNode last;
+  double last_mach = -1.0;
+  auto node_at = [&](double mach) -> const MachNode& {
+    if (!last.flow || mach != last_mach) {
+      last.flow = std::make_shared<body::SurfaceFlow>(body_flow(vehicle, mach));
+      last.small_angle = body::small_angle_derivatives(*last.flow, x_ref);
+      last_mach = mach;
+    }
+    return last;
+  };
+  return flight::TabulatedBodyAero(
+      body_mach_grid(o), body_alpha_grid(o),
+      [&](double mach, double alpha) {
+        const MachNode& n = node_at(mach);
+        const body::BodyAerodynamics a = body::body_aerodynamics(*n.flow, alpha, x_ref, n.small_angle);
+        const body::BodyCoefficients& c = a.at_alpha;
+        return flight::BodyCoefficients{c.ca, c.cn, c.cm, a.status, a.cmq};
+      },
+      [&](double mach) {
+        const body::SmallAngleDerivatives& d = node_at(mach).small_angle;
+        return flight::StaticStability{d.cn_alpha, d.cm_alpha};
+      });
+}
+
+std::uint64_t body_table_key(const Vehicle& vehicle, const TableAeroOptions& o) {
+  std::ostringstream s;
+  s << std::setprecision(17) << "body table: half_angle " << vehicle.geometry.half_angle << " base_radius "
+    << vehicle.geometry.base_radius << " bluntness " << vehicle.geometry.bluntness << " moment_reference "
+    << o.moment_reference_calibers << "\nmach";
+  for (double m : body_mach_grid(o)) s << ' ' << m;
+  s << "\nalpha";
+  for (double a : body_alpha_grid(o)) s << ' ' << a;
+  return fnv1a64(s.str());
+}
+
+fins::AeroTable build_fin_table(const Vehicle& vehicle, const TableAeroOptions& o, int threads, bool* reused,
+                                std::string* cache_path) {
+  const fins::TableInputs inputs = fin_table_inputs(vehicle, fin_model_options(o));
+  if (o.cache_dir.empty()) return fins::AeroTable::build(inputs, o.fin_grid, threads);
+  std::filesystem::create_directories(o.cache_dir);
+  char name[64];
+  std::snprintf(name, sizeof name, "fin-table-%016llx.bin",
+                static_cast<unsigned long long>(fins::AeroTable::hash_of(inputs, o.fin_grid)));
+  const std::string path = (std::filesystem::path(o.cache_dir) / name).string();
+  if (cache_path) *cache_path = path;
+  return fins::AeroTable::load_or_build(path, inputs, o.fin_grid, threads, reused);
+}
+
+std::uint64_t fin_table_key(const Vehicle& vehicle, const TableAeroOptions& o) {
+  return fins::AeroTable::hash_of(fin_table_inputs(vehicle, fin_model_options(o)), o.fin_grid);
+}
+
+TableAero::TableAero(const Vehicle& vehicle, std::shared_ptr<const flight::TabulatedBodyAero> body,
+                     std::shared_ptr<const fins::AeroTable> fin_table, const TableAeroOptions& o,
+                     FinTableFile file)
+    : body_(std::move(body)), table_(o.with_fins ? std::move(fin_table) : nullptr), file_(std::move(file)) {
+  if (!body_) throw std::invalid_argument("TableAero: no body table");
+  if (o.with_fins && !table_) throw std::invalid_argument("TableAero: fins requested but no fin table given");
+  fins_ = table_ ? std::make_unique<flight::TableFinAero<fins::AeroTable>>(*table_, o.fins) : nullptr;
+  composite_ = std::make_unique<flight::CompositeAero>(*body_, fins_.get(), o.damping, o.trim);
+  if (!table_) return;
+  swallowed_mach_ = table_->grid().mach;
+  for (double m : swallowed_mach_) swallowed_.push_back(vehicle::entropy_swallowed_fraction(vehicle, fin_model_options(o), m));
+}
+
+std::optional<double> TableAero::entropy_swallowed_fraction(double mach) const {
+  if (swallowed_.empty()) return std::nullopt;
+  const std::vector<double>& m = swallowed_mach_;
+  if (mach <= m.front() || m.size() == 1) return swallowed_.front();
+  if (mach >= m.back()) return swallowed_.back();
+  const std::size_t i = static_cast<std::size_t>(std::upper_bound(m.begin(), m.end(), mach) - m.begin()) - 1;
+  const double t = (mach - m[i]) / (m[i + 1] - m[i]);
+  return swallowed_[i] + t * (swallowed_[i + 1] - swallowed_[i]);
+}
+
+std::unique_ptr<TableAero> table_aero(const Vehicle& vehicle, const TableAeroOptions& o, TableStore* store,
+                                      int threads) {
+  if (store) {
+    auto body = store->body_table(body_table_key(vehicle, o), [&] { return build_body_table(vehicle, o); });
+    std::shared_ptr<const fins::AeroTable> fin_table;
+    if (o.with_fins)
+      fin_table = store->fin_table(fin_table_key(vehicle, o), [&] { return build_fin_table(vehicle, o, threads); });
+    return std::make_unique<TableAero>(vehicle, std::move(body), std::move(fin_table), o);
+  }
+  auto body = std::make_shared<const flight::TabulatedBodyAero>(build_body_table(vehicle, o));
+  FinTableFile file;
+  std::shared_ptr<const fins::AeroTable> fin_table;
+  if (o.with_fins)
+    fin_table = std::make_shared<const fins::AeroTable>(build_fin_table(vehicle, o, threads, &file.reused, &file.path));
+  return std::make_unique<TableAero>(vehicle, std::move(body), std::move(fin_table), o, std::move(file));
+}
+
+}  // namespace spinfin::vehicle

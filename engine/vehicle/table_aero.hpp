@@ -1,0 +1,108 @@
+#pragma once
+// The flight's aerodynamics of a finned sphere-cone from tables, assembled in one place:
+//   body table  engine/body's surface-flow coefficients about the moment reference over a Mach x
+//               alpha grid -> flight::TabulatedBodyAero;
+//   fin table   engine/fins' AeroTable over Mach x alpha x roll x cant (optionally through a
+//               folder of table files), read by flight::TableFinAero (full nonlinear or
+//               cant-only linear);
+//   composite   flight::CompositeAero with the damping derivatives and the trim asymmetry.
+// Flights that share tables (a study's samples) hand in a TableStore; the keys are decided here.
+// Built once before the trajectory (tens to hundreds of ms), then read-only (thread-safe).
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/fins/aero_table.hpp"
+#include "engine/flight/composite_aero.hpp"
+#include "engine/flight/table_fin_aero.hpp"
+#include "engine/flight/tabulated_body_aero.hpp"
+#include "engine/vehicle/vehicle.hpp"
+
+namespace spinfin::vehicle {
+
+struct TableAeroOptions {
+  // Axial station of the moment reference (the mass centre), calibers aft of the nose tip: the
+  // body's moments are taken about it (the fins' axial arms are measured from it too).
+  double moment_reference_calibers = 0.0;
+  flight::FinModelMode fins = flight::FinModelMode::full;
+  bool with_fins = true;             // false: bare body (fins table not built)
+  fins::TableGrid fin_grid;          // Mach, alpha (rad), cant (rad), roll_count
+  std::vector<double> body_mach;     // body table grid; empty = fin_grid.mach
+  std::vector<double> body_alpha;    // rad; empty = fin_grid.alpha
+  flight::DampingDerivatives damping;
+  flight::TrimAsymmetry trim;
+  std::string cache_dir;             // folder of fin table files; empty = no file
+  // Free-stream unit Reynolds number of the fin table's surface flow (the `auto` entropy
+  // model's entropy-layer swallowing; vehicle lengths in metres). Unset: Re 1e6 on the base
+  // diameter.
+  std::optional<double> reynolds_per_metre;
+};
+
+// Where tables shared between flights live (a study's cache): asked by key, handed the build
+// for a key it does not hold yet. Equal keys, equal tables.
+class TableStore {
+ public:
+  virtual ~TableStore() = default;
+  virtual std::shared_ptr<const flight::TabulatedBodyAero> body_table(
+      std::uint64_t key, const std::function<flight::TabulatedBodyAero()>& build) = 0;
+  virtual std::shared_ptr<const fins::AeroTable> fin_table(std::uint64_t key,
+                                                           const std::function<fins::AeroTable()>& build) = 0;
+};
+
+// Where a flight's fin table came from: its file (empty: none, built in memory or shared) and
+// whether that file was current (read, not built).
+struct FinTableFile {
+  std::string path;
+  bool reused = false;
+};
+
+class TableAero final : public flight::AeroModel {
+ public:
+  // Over tables built before (shared, read-only); `fin_table` is null when !options.with_fins.
+  TableAero(const Vehicle& vehicle, std::shared_ptr<const flight::TabulatedBodyAero> body,
+            std::shared_ptr<const fins::AeroTable> fin_table, const TableAeroOptions& options,
+            FinTableFile file = {});
+  TableAero(const TableAero&) = delete;
+  TableAero& operator=(const TableAero&) = delete;
+
+  flight::AeroCoefficients coefficients(const flight::FlightCondition& c) const override {
+    return composite_->coefficients(c);
+  }
+  flight::StaticStability stability(double mach, double alpha_total) const override {
+    return composite_->stability(mach, alpha_total);
+  }
+  // The fin table's: at its Mach nodes for its Reynolds number, linear between (as the table).
+  std::optional<double> entropy_swallowed_fraction(double mach) const override;
+  const fins::AeroTable* fin_table() const { return table_.get(); }
+  const FinTableFile& fin_table_file() const { return file_; }
+
+ private:
+  std::shared_ptr<const flight::TabulatedBodyAero> body_;
+  std::shared_ptr<const fins::AeroTable> table_;
+  std::unique_ptr<flight::TableFinAero<fins::AeroTable>> fins_;
+  std::unique_ptr<flight::CompositeAero> composite_;
+  std::vector<double> swallowed_mach_, swallowed_;  // the fraction at the fin Mach nodes; empty without fins
+  FinTableFile file_;
+};
+
+// The one entry: body table, fin table (unless !options.with_fins) and composite. With a store
+// the tables come from it (built there by the first flight that needs them); without one they
+// are built for this flight, the fin table through options.cache_dir's files when set.
+// `threads` builds the fin table (0 = all cores).
+std::unique_ptr<TableAero> table_aero(const Vehicle& vehicle, const TableAeroOptions& options,
+                                      TableStore* store = nullptr, int threads = 0);
+
+// The parts, for benchmarks and tests. The body table over options.body_mach x
+// options.body_alpha (default: the fin grid's); the fin table through options.cache_dir's files
+// when set (*reused: the file was current; *cache_path: its name). Keys: equal keys, equal
+// tables; the fin table's is its content hash (fins::AeroTable::hash_of, also its file name).
+flight::TabulatedBodyAero build_body_table(const Vehicle& vehicle, const TableAeroOptions& options);
+std::uint64_t body_table_key(const Vehicle& vehicle, const TableAeroOptions& options);
+fins::AeroTable build_fin_table(const Vehicle& vehicle, const TableAeroOptions& options, int threads = 0,
+                                bool* reused = nullptr, std::string* cache_path = nullptr);
+std::uint64_t fin_table_key(const Vehicle& vehicle, const TableAeroOptions& options);
+
+}  // namespace spinfin::vehicle
