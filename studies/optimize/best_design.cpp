@@ -5,6 +5,8 @@
 #include "spinfin/version.hpp"
 #include "studies/design/design.hpp"
 #include "studies/optimize/optimization_parts.hpp"
+#include "studies/output/csv.hpp"
+#include "studies/run/runner.hpp"
 #include "studies/scenario/vehicle_json.hpp"
 #include "studies/spec/hash.hpp"
 
@@ -22,6 +24,21 @@ Json variables_json(const OptimizerSettings& s, const std::vector<double>& x) {
   return j;
 }
 
+// How many of `rows` locked in, when the kind has a lock_in output: {any, samples, of,
+// probability, wilson_95}.
+std::optional<Json> lock_in_json(const OptimizationSpec& spec, const std::vector<Row>& rows) {
+  const auto outputs = spec.evaluator->outputs();
+  for (std::size_t k = 0; k < outputs.size(); ++k) {
+    if (outputs[k].name != "lock_in") continue;
+    std::uint64_t locked = 0;
+    for (const Row& row : rows) locked += row.values[k] > 0.5 ? 1 : 0;
+    const auto [lo, hi] = wilson_interval(locked, rows.size());
+    return Json{{"any", locked > 0}, {"samples", locked}, {"of", rows.size()},
+                {"probability", static_cast<double>(locked) / static_cast<double>(rows.size())}, {"wilson_95", {lo, hi}}};
+  }
+  return std::nullopt;
+}
+
 // The sample set seen by one design: how many samples locked in (when the kind says), and the
 // worst sample's row.
 void add_samples(const OptimizationSpec& spec, const StudyProblem& problem, const Record& r, Json& j) {
@@ -30,15 +47,7 @@ void add_samples(const OptimizationSpec& spec, const StudyProblem& problem, cons
   const auto outputs = spec.evaluator->outputs();
   const auto names = problem.metric_names();
   j["samples"] = s.rows.size();
-  for (std::size_t k = 0; k < outputs.size(); ++k) {
-    if (outputs[k].name != "lock_in") continue;
-    std::uint64_t locked = 0;
-    for (const Row& row : s.rows) locked += row.values[k] > 0.5 ? 1 : 0;
-    const auto [lo, hi] = wilson_interval(locked, s.rows.size());
-    j["lock_in"] = {{"any", locked > 0}, {"samples", locked}, {"of", s.rows.size()},
-                    {"probability", static_cast<double>(locked) / static_cast<double>(s.rows.size())},
-                    {"wilson_95", {lo, hi}}};
-  }
+  if (auto l = lock_in_json(spec, s.rows)) j["lock_in"] = *l;
   for (std::size_t m = 0; m < names.size(); ++m) {
     if (names[m] != "worst_sample" || !std::isfinite(r.result.metrics[m])) continue;
     const auto i = static_cast<std::size_t>(r.result.metrics[m]);
@@ -95,7 +104,35 @@ std::optional<Record> overall_best(const OptimizationSpec& spec, const Optimizat
   return best;
 }
 
-Json best_json(const OptimizationSpec& spec, const StudyProblem& problem, const OptimizationTrace& trace) {
+std::optional<FreshCheck> fresh_check(const OptimizationSpec& spec, const OptimizationTrace& trace, int threads) {
+  const std::optional<Record> best = overall_best(spec, trace);
+  if (!spec.fresh_samples || !best || !best->assessment.feasible) return std::nullopt;
+  const Study& fresh = *spec.fresh_samples;
+  const nlohmann::json candidate = candidate_document(spec, best->case_index, best->x);
+  const Design design(fresh);
+  std::vector<std::vector<nlohmann::json>> values;
+  std::vector<nlohmann::json> docs;
+  for (std::uint64_t i = 0; i < design.size(); ++i) {
+    values.push_back(design.sample(i));
+    docs.push_back(resolve_sample(fresh, values.back(), candidate));
+  }
+  SharedCache tables;
+  const std::vector<Row> rows = evaluate_batch(*spec.evaluator, docs, tables, threads, fresh.design.seed);
+  FreshCheck c;
+  c.csv = csv_header(fresh.columns());
+  std::uint64_t not_ok = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    append_row(c.csv, i, values[i], rows[i], fresh.output_indices);
+    not_ok += rows[i].status == Status::ok ? 0 : 1;
+  }
+  c.summary = {{"design", Json::parse(fresh.resolved["design"].dump())}, {"samples", rows.size()}, {"not_ok", not_ok},
+               {"rows", kFreshSamplesFile}};
+  if (auto l = lock_in_json(spec, rows)) c.summary["lock_in"] = *l;
+  return c;
+}
+
+Json best_json(const OptimizationSpec& spec, const StudyProblem& problem, const OptimizationTrace& trace,
+               const FreshCheck* fresh) {
   Json j;
   j["name"] = spec.name;
   j["objective_column"] = problem.metric_names()[spec.settings.objective.metric];
@@ -103,6 +140,15 @@ Json best_json(const OptimizationSpec& spec, const StudyProblem& problem, const 
   const std::optional<Record> best = overall_best(spec, trace);
   j["feasible"] = best && best->assessment.feasible;
   j["best"] = best ? design_json(spec, problem, *best) : Json(nullptr);
+  if (fresh) {
+    // Does the fresh set lock in no more often than the optimized set predicts?
+    Json f = fresh->summary;
+    if (f.contains("lock_in") && j["best"].contains("lock_in")) {
+      const double upper = j["best"]["lock_in"]["wilson_95"][1].get<double>();
+      f["lock_in_within_optimized_interval"] = f["lock_in"]["probability"].get<double>() <= upper;
+    }
+    j["fresh_samples"] = f;
+  }
   if (!best) j["note"] = "every evaluation failed (see the messages in history.csv)";
   else if (!best->assessment.feasible) j["note"] = "no feasible design was found: \"best\" is the least infeasible one";
   if (spec.has_cases) {

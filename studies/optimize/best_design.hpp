@@ -19,7 +19,21 @@ namespace spinfin::studies {
 // Wilson score interval of a proportion k / n at z standard errors (z = 1.96: 95 %).
 std::pair<double, double> wilson_interval(std::uint64_t k, std::uint64_t n, double z = 1.96);
 
-nlohmann::ordered_json best_json(const OptimizationSpec& spec, const StudyProblem& problem, const OptimizationTrace& trace);
+inline constexpr const char* kFreshSamplesFile = "fresh-samples.csv";
+
+// The best feasible design flown over the fresh sample set (samples.fresh_design: the same
+// parameters, another seed): DIR/fresh-samples.csv (the rows a study of that set on the best
+// design writes) and its summary (how many locked in, with the Wilson interval).
+struct FreshCheck {
+  std::string csv;
+  nlohmann::ordered_json summary;
+};
+std::optional<FreshCheck> fresh_check(const OptimizationSpec& spec, const OptimizationTrace& trace, int threads);
+
+// best.json; with `fresh`, its "fresh_samples" and whether the fresh set's lock-in probability
+// lies within the Wilson interval of the optimized set's.
+nlohmann::ordered_json best_json(const OptimizationSpec& spec, const StudyProblem& problem, const OptimizationTrace& trace,
+                                 const FreshCheck* fresh = nullptr);
 
 // (file name, text) of best-vehicle.json and best-scenario.json for the overall best design;
 // empty when there is no feasible design or the kind's documents are not vehicles / scenarios.

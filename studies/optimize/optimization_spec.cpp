@@ -122,15 +122,25 @@ void parse_candidates(const nlohmann::json& doc, OptimizationSpec& s) {
 void parse_samples(const nlohmann::json& doc, OptimizationSpec& s) {
   if (!doc.contains("samples")) return;
   const nlohmann::json& j = require_object(doc["samples"], "/samples");
-  allow_only(j, "/samples", {"parameters", "design"});
+  allow_only(j, "/samples", {"parameters", "design", "fresh_design"});
   nlohmann::json study = {{"kind", s.kind}, {"base", s.base}, {"parameters", require_key(j, "parameters", "/samples")}};
-  if (j.contains("design")) study["design"] = j["design"];
-  try {
-    s.samples = parse_study(study);
-  } catch (const SpecError& e) {
-    const std::string& p = e.pointer();
-    const bool inside = p.rfind("/parameters", 0) == 0 || p.rfind("/design", 0) == 0 || p.empty();
-    throw relocated(e, inside ? "/samples" + p : p);
+  const auto parse_set = [&](const std::string& design_key) {
+    if (j.contains(design_key)) study["design"] = j[design_key];
+    try {
+      return parse_study(study);
+    } catch (const SpecError& e) {
+      std::string p = e.pointer();
+      if (p.rfind("/design", 0) == 0) p = "/" + design_key + p.substr(7);
+      const bool inside = p.rfind("/parameters", 0) == 0 || p.rfind("/" + design_key, 0) == 0 || p.empty();
+      throw relocated(e, inside ? "/samples" + p : p);
+    }
+  };
+  s.samples = parse_set("design");
+  if (j.contains("fresh_design")) {
+    s.fresh_samples = parse_set("fresh_design");
+    if (s.fresh_samples->design.seed == s.samples->design.seed && is_random(s.samples->design.type))
+      throw SpecError("/samples/fresh_design/seed", "the fresh set needs a seed other than the optimized set's (" +
+                                                        std::to_string(s.samples->design.seed) + ")");
   }
   std::set<std::string> variable_paths;
   for (const auto& p : s.candidates.parameters) variable_paths.insert(p.path.text);
@@ -170,6 +180,7 @@ nlohmann::json resolved_form(const OptimizationSpec& s, const nlohmann::json& do
     r["cases"] = {{"path", c.path.text}, {"name", c.column}, {"values", c.values}};
   }
   if (s.samples) r["samples"] = {{"parameters", s.samples->resolved["parameters"]}, {"design", s.samples->resolved["design"]}};
+  if (s.fresh_samples) r["samples"]["fresh_design"] = s.fresh_samples->resolved["design"];
   resolved_terms(s, doc, r);
   resolved_settings(s.settings, r);
   return r;

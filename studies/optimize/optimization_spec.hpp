@@ -47,6 +47,7 @@ struct OptimizationSpec {
   bool has_cases = false;
   std::vector<nlohmann::json> case_values;  // one optimization per value ({null} without cases)
   std::optional<Study> samples;             // the frozen sample set; none: the candidate alone
+  std::optional<Study> fresh_samples;       // the same parameters, another design: the best design's check
   std::vector<Term> terms;                  // the metrics, in Problem::metric_names() order
   OptimizerSettings settings;               // objective / constraints index `terms`
   nlohmann::json resolved;                  // canonical resolved form (optimization.json, hash)

@@ -71,11 +71,13 @@ OptimizeSummary run_optimization(const OptimizationSpec& spec, const OptimizeOpt
   const OptimizationTrace trace = run_multistart(problem, s, cache, {options.threads, spec.sample_seed()}, observer);
   progress.finish(observer.done(), observer.replayed(), observer.best());
 
+  const std::optional<FreshCheck> fresh = fresh_check(spec, trace, options.threads);
   std::vector<std::pair<std::string, std::string>> files = {
       {kHistoryFile, history_text(layout, trace.records)},
-      {kBestFile, best_json(spec, problem, trace).dump(2) + "\n"},
+      {kBestFile, best_json(spec, problem, trace, fresh ? &*fresh : nullptr).dump(2) + "\n"},
       {kOptimizationFile, optimization_record(spec, layout.columns(), &trace).dump(2) + "\n"}};
   for (auto& f : best_design_files(spec, trace)) files.push_back(std::move(f));
+  if (fresh) files.emplace_back(kFreshSamplesFile, fresh->csv);
   folder.write_together(files);
 
   OptimizeSummary summary;

@@ -184,6 +184,38 @@ TEST(CliOptimize, SampleSetsAggregateEveryTerm) {
   EXPECT_EQ(f[8], "0");  // the worst sample for the objective: shift -0.1
 }
 
+// The best design flown over a fresh sample set (the same distribution, another seed):
+// fresh-samples.csv holds the rows a study of that set on the best design writes.
+TEST(CliOptimize, TheBestDesignIsFlownOverTheFreshSampleSet) {
+  TempDir dir("opt-fresh");
+  json opt = rosenbrock_optimization(1, 80);
+  opt["algorithm"] = "LN_COBYLA";
+  opt["samples"] = json::parse(R"({"parameters": [{"path": "shift", "distribution": {"type": "uniform", "min": -0.1, "max": 0.1}}],
+                                   "design": {"type": "monte_carlo", "samples": 4, "seed": 1},
+                                   "fresh_design": {"type": "monte_carlo", "samples": 8, "seed": 2}})");
+  optimize(dir, opt, "f");
+  const json best = json::parse(slurp(dir.path() / "f/best.json"));
+  ASSERT_TRUE(best["feasible"].get<bool>());
+  EXPECT_EQ(best["fresh_samples"]["samples"], 8);
+  EXPECT_EQ(best["fresh_samples"]["design"]["seed"], 2);
+  const double x = best["best"]["variables"]["x"].get<double>(), y = best["best"]["variables"]["y"].get<double>();
+  std::stringstream csv(slurp(dir.path() / "f/fresh-samples.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "sample,shift,rosenbrock,disk,line,status,message");
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    std::vector<double> v;
+    std::stringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',') && v.size() < 5;) v.push_back(std::stod(cell));
+    const double a = x + v[1], b = y + v[1];
+    EXPECT_EQ(v[0], rows++);
+    EXPECT_NEAR(v[2], (1 - a) * (1 - a) + 100 * (b - a * a) * (b - a * a), 1e-12) << line;
+    EXPECT_NEAR(v[3], a * a + b * b, 1e-12) << line;
+  }
+  EXPECT_EQ(rows, 8);
+}
+
 // A trajectory optimization on RVRTV (table aerodynamics, two candidates, no sample set): the best
 // design's files are what spinfin reads again - best-vehicle.json a vehicle file with the
 // optimized fin area, best-scenario.json a scenario `spinfin fly` flies to the numbers of the

@@ -172,6 +172,12 @@ TEST(OptimizationSpec, SampleSetErrorsAreUnderSamples) {
   d["samples"]["design"]["samples"] = 4;
   d["samples"]["parameters"][0]["path"] = "x";
   EXPECT_THAT(error_of(d), HasSubstr("/samples/parameters/0/path: 'x' is also a design variable"));
+  d["samples"]["parameters"][0]["path"] = "shift";
+  d["samples"]["fresh_design"] = {{"type", "monte_carlo"}, {"samples", 8}, {"seed", 1}};
+  EXPECT_THAT(error_of(d), HasSubstr("/samples/fresh_design/seed: the fresh set needs a seed other than the optimized set's (1)"));
+  d["samples"]["fresh_design"]["samplse"] = 3;
+  EXPECT_THAT(error_of(d), HasSubstr("/samples/fresh_design/samplse: unknown key"));
+  d["samples"].erase("fresh_design");
   d["samples"]["desgin"] = 1;
   EXPECT_THAT(error_of(d), HasSubstr("/samples/desgin: unknown key 'desgin' (closest valid key: 'design'"));
 }
