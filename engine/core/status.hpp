@@ -1,7 +1,9 @@
 #pragma once
 // Outcome of an engine evaluation. Physics outside a model's range is reported here, never as a
 // silent NaN. The short names are the values written to CSV/JSON `status` columns.
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 
 namespace spinfin {
@@ -35,6 +37,20 @@ constexpr std::string_view status_name(Status s) {
     case Status::error: return "error";
   }
   return "error";
+}
+
+// Every status, for reading names back (history files, merged CSVs). A new enumerator goes here too:
+// tests/engine/core/test_status.cpp checks that every name round-trips.
+inline constexpr std::array all_statuses{Status::ok,           Status::detached,        Status::subsonic_surface,
+                                         Status::leeward_expansion_limit, Status::no_real_root,
+                                         Status::vacuum_limit, Status::not_converged,   Status::outside_table,
+                                         Status::error,        Status::planform_limit};
+
+// The status written as `name`, or none.
+constexpr std::optional<Status> status_named(std::string_view name) {
+  for (Status s : all_statuses)
+    if (status_name(s) == name) return s;
+  return std::nullopt;
 }
 
 // How far a result is from the model's valid range, for combining statuses: vacuum-limited

@@ -120,9 +120,10 @@ std::optional<FreshCheck> fresh_check(const OptimizationSpec& spec, const Optimi
   const std::vector<Row> rows = evaluate_batch(*spec.evaluator, docs, tables, threads, fresh.design.seed);
   FreshCheck c;
   c.csv = csv_header(fresh.columns());
+  const auto outputs = spec.evaluator->outputs();
   std::uint64_t not_ok = 0;
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    append_row(c.csv, i, values[i], rows[i], fresh.output_indices);
+    append_row(c.csv, i, values[i], rows[i], outputs, fresh.output_indices);
     not_ok += rows[i].status == Status::ok ? 0 : 1;
   }
   c.summary = {{"design", Json::parse(fresh.resolved["design"].dump())}, {"samples", rows.size()}, {"not_ok", not_ok},

@@ -11,12 +11,6 @@ namespace spinfin::studies {
 
 namespace {
 
-std::optional<Status> status_named(std::string_view name) {
-  for (int k = 0; k <= static_cast<int>(Status::planform_limit); ++k)
-    if (status_name(static_cast<Status>(k)) == name) return static_cast<Status>(k);
-  return std::nullopt;
-}
-
 bool read_number(std::string_view field, double& x) {
   if (field.empty()) {
     x = NAN;

@@ -383,7 +383,7 @@ Flown rvrtv_uncontrolled_with(const nlohmann::json& patch) {
   j.merge_patch(patch);
   Flown f;
   f.scenario = parse_flight_scenario(j, std::string(SPINFIN_SOURCE_DIR) + "/configs/scenarios");
-  f.aero = make_aero(f.scenario, us1976(), "", 2);
+  f.aero = make_aero(f.scenario, "", 2);
   f.result = flight::fly(f.scenario.config, *f.aero, us1976());
   return f;
 }
