@@ -2,13 +2,15 @@
 
 #include <cmath>
 #include <numeric>
+#include <iterator>
 #include <stdexcept>
 
 #include "studies/design/random.hpp"
 
 namespace spinfin::studies {
 
-Design::Design(const Study& study) : params_(study.parameters), spec_(study.design) {
+SampleSet::SampleSet(std::vector<Parameter> params_in, const DesignSpec& spec, std::uint64_t domain_salt)
+    : params_(std::move(params_in)), spec_(spec), salt_(domain_salt) {
   const auto& params = params_;
   switch (spec_.type) {
     case DesignType::grid:
@@ -32,7 +34,7 @@ Design::Design(const Study& study) : params_(study.parameters), spec_(study.desi
         auto& perm = lhs_strata_[d];
         perm.resize(size_);
         std::iota(perm.begin(), perm.end(), 0U);
-        Stream s(stream_seed(spec_.seed, d, kLhsDomain));
+        Stream s(stream_seed(spec_.seed, d, kLhsDomain ^ salt_));
         for (std::uint64_t i = size_ - 1; i > 0; --i) std::swap(perm[i], perm[s.below(i + 1)]);
       }
       break;
@@ -43,11 +45,11 @@ Design::Design(const Study& study) : params_(study.parameters), spec_(study.desi
   }
 }
 
-std::uint64_t Design::stream_seed_of(std::uint64_t index) const {
-  return stream_seed(spec_.seed, index, kSampleDomain);
+std::uint64_t SampleSet::stream_seed_of(std::uint64_t index) const {
+  return stream_seed(spec_.seed, index, kSampleDomain ^ salt_);
 }
 
-std::vector<nlohmann::json> Design::sample(std::uint64_t index) const {
+std::vector<nlohmann::json> SampleSet::sample(std::uint64_t index) const {
   if (index >= size_) throw std::out_of_range("sample index beyond the design");
   const auto& params = params_;
   std::vector<nlohmann::json> v(params.size());
@@ -88,6 +90,41 @@ std::vector<nlohmann::json> Design::sample(std::uint64_t index) const {
     }
   }
   return v;
+}
+
+Design::Design(const Study& study) : outer_(study.parameters, study.design) {
+  if (study.inner) inner_.emplace(study.inner->parameters, study.inner->design, kInnerDomain);
+}
+
+std::vector<nlohmann::json> Design::sample(std::uint64_t index) const {
+  if (index >= size()) throw std::out_of_range("sample index beyond the design");
+  const auto [o, j] = split(index);
+  std::vector<nlohmann::json> v = outer_.sample(o);
+  if (inner_) {
+    std::vector<nlohmann::json> w = inner_->sample(j);
+    v.insert(v.end(), std::make_move_iterator(w.begin()), std::make_move_iterator(w.end()));
+  }
+  return v;
+}
+
+std::uint64_t Design::stream_seed_of(std::uint64_t index) const {
+  const auto [o, j] = split(index);
+  return inner_ ? inner_->stream_seed_of(j) : outer_.stream_seed_of(o);
+}
+
+std::vector<nlohmann::json> inner_documents(const Study& study, const nlohmann::json& outer_doc) {
+  if (!study.inner) throw std::invalid_argument("inner_documents: the study has no inner design");
+  const SampleSet inner(study.inner->parameters, study.inner->design, kInnerDomain);
+  std::vector<const Parameter*> params;
+  for (const auto& p : study.inner->parameters) params.push_back(&p);
+  std::vector<nlohmann::json> docs;
+  docs.reserve(inner.size());
+  for (std::uint64_t j = 0; j < inner.size(); ++j) {
+    nlohmann::json doc = outer_doc;
+    apply_parameters(doc, params, inner.sample(j));
+    docs.push_back(std::move(doc));
+  }
+  return docs;
 }
 
 }  // namespace spinfin::studies

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "spinfin/version.hpp"
+#include "studies/aggregate/aggregate.hpp"
 #include "studies/design/design.hpp"
 #include "studies/optimize/optimization_parts.hpp"
 #include "studies/output/csv.hpp"
@@ -32,9 +33,10 @@ std::optional<Json> lock_in_json(const OptimizationSpec& spec, const std::vector
     if (outputs[k].name != "lock_in") continue;
     std::uint64_t locked = 0;
     for (const Row& row : rows) locked += row.values[k] > 0.5 ? 1 : 0;
-    const auto [lo, hi] = wilson_interval(locked, rows.size());
+    if (rows.empty()) return std::nullopt;
+    const ProportionInterval w = wilson_interval(locked, rows.size());
     return Json{{"any", locked > 0}, {"samples", locked}, {"of", rows.size()},
-                {"probability", static_cast<double>(locked) / static_cast<double>(rows.size())}, {"wilson_95", {lo, hi}}};
+                {"probability", static_cast<double>(locked) / static_cast<double>(rows.size())}, {"wilson_95", {w.low, w.high}}};
   }
   return std::nullopt;
 }
@@ -88,14 +90,6 @@ Json design_json(const OptimizationSpec& spec, const StudyProblem& problem, cons
 }
 
 }  // namespace
-
-std::pair<double, double> wilson_interval(std::uint64_t k, std::uint64_t n, double z) {
-  if (n == 0) return {0.0, 1.0};
-  const double nn = static_cast<double>(n), p = static_cast<double>(k) / nn, z2 = z * z;
-  const double centre = (p + z2 / (2 * nn)) / (1 + z2 / nn);
-  const double half = z / (1 + z2 / nn) * std::sqrt(p * (1 - p) / nn + z2 / (4 * nn * nn));
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
-}
 
 std::optional<Record> overall_best(const OptimizationSpec& spec, const OptimizationTrace& trace) {
   std::optional<Record> best;

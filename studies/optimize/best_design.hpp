@@ -16,9 +16,6 @@
 
 namespace spinfin::studies {
 
-// Wilson score interval of a proportion k / n at z standard errors (z = 1.96: 95 %).
-std::pair<double, double> wilson_interval(std::uint64_t k, std::uint64_t n, double z = 1.96);
-
 inline constexpr const char* kFreshSamplesFile = "fresh-samples.csv";
 
 // The best feasible design flown over the fresh sample set (samples.fresh_design: the same

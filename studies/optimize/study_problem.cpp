@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "studies/aggregate/aggregate.hpp"
 #include "studies/design/design.hpp"
 #include "studies/optimize/optimization_parts.hpp"
 #include "studies/run/runner.hpp"
@@ -15,13 +16,9 @@ double aggregate(std::vector<double> v, Aggregate a, double q) {
     case Aggregate::min: return *std::min_element(v.begin(), v.end());
     case Aggregate::max: return *std::max_element(v.begin(), v.end());
     case Aggregate::mean: return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-    case Aggregate::quantile: {
+    case Aggregate::quantile:
       std::sort(v.begin(), v.end());
-      const double h = q * static_cast<double>(v.size() - 1);
-      const auto lo = static_cast<std::size_t>(std::floor(h));
-      const std::size_t hi = std::min(lo + 1, v.size() - 1);
-      return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
-    }
+      return sorted_quantile(v, q);
   }
   return NAN;
 }

@@ -9,6 +9,8 @@
 #include "engine/core/atomic_file.hpp"
 #include "studies/output/output_dir.hpp"
 #include "studies/output/output_lock.hpp"
+#include "studies/output/study_record.hpp"
+#include "studies/output/summary_csv.hpp"
 #include "studies/spec/json_file.hpp"
 
 namespace spinfin::studies {
@@ -142,6 +144,8 @@ MergeSummary merge_outputs(const std::vector<fs::path>& dirs, const fs::path& ou
   record.commit();
   cleanup.armed = false;
   summary.rows = expected;
+  // A nested study's summary.csv, from the merged rows: the same bytes as a single run's.
+  if (merged["study"]["design"].contains("inner")) write_summary_csv(study_of_record(merged, head.dir / kStudyFile), out);
   return summary;
 }
 

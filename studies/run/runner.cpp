@@ -16,6 +16,7 @@
 #include "studies/design/design.hpp"
 #include "studies/output/output_dir.hpp"
 #include "studies/output/output_lock.hpp"
+#include "studies/output/summary_csv.hpp"
 #include "studies/design/random.hpp"
 
 namespace spinfin::studies {
@@ -68,6 +69,7 @@ void evaluate_chunk(const Study& study, const Design& design, SharedCache& cache
   const Evaluator& evaluator = *study.evaluator;
   const std::vector<OutputColumn> outputs = evaluator.outputs();
   const std::size_t output_count = outputs.size();
+  const std::size_t parameter_count = study.sample_parameters().size();
   for (std::uint64_t i = c.first; i < c.first + c.count; ++i) {
     std::vector<nlohmann::json> values;
     Row row;
@@ -79,7 +81,11 @@ void evaluate_chunk(const Study& study, const Design& design, SharedCache& cache
       row.values.assign(output_count, kNoValue);
       row.status = Status::error;
       row.message = e.what();
-      if (values.size() != study.parameters.size()) values.assign(study.parameters.size(), nullptr);
+      if (values.size() != parameter_count) values.assign(parameter_count, nullptr);
+    }
+    if (design.nested()) {  // the outer_sample and inner_sample cells come first
+      const auto [outer, inner] = design.split(i);
+      values.insert(values.begin(), {outer, inner});
     }
     if (row.status != Status::ok) ++c.not_ok;
     append_row(c.text, i, values, row, outputs, study.output_indices);
@@ -181,6 +187,7 @@ RunSummary run_study(const Study& study, const RunOptions& options, ProgressSink
   s.total = end - first;
   s.resumed = next - first;
   s.not_ok += out.resumed_not_ok();  // the whole slice's count, as a single run would report
+  if (design.nested() && !options.shard.sharded()) write_summary_csv(study, options.out_dir);  // merge does shards'
   progress.finish(end - first, s.not_ok);
   return s;
 }

@@ -10,7 +10,7 @@
 
 #include "studies/scenario/fin_layout.hpp"
 #include "studies/spec/hash.hpp"
-#include "studies/spec/limits.hpp"
+#include "studies/spec/spec_design.hpp"
 #include "studies/spec/spec_parameters.hpp"
 #include "studies/spec/spec_reader.hpp"
 #include "studies/spec/spec_values.hpp"
@@ -52,11 +52,33 @@ nlohmann::json Distribution::draw(double u) const {
 
 std::vector<std::string> Study::columns() const {
   std::vector<std::string> c = {"sample"};
-  for (const auto& p : parameters) c.push_back(p.column);
+  if (inner) c.insert(c.end(), {"outer_sample", "inner_sample"});
+  for (const Parameter* p : sample_parameters()) c.push_back(p->column);
   for (const auto& o : outputs) c.push_back(o);
   c.push_back("status");
   c.push_back("message");
   return c;
+}
+
+std::vector<const Parameter*> Study::sample_parameters() const {
+  std::vector<const Parameter*> all;
+  for (const auto& p : parameters) all.push_back(&p);
+  if (inner)
+    for (const auto& p : inner->parameters) all.push_back(&p);
+  return all;
+}
+
+std::string Study::parameter_pointer(std::size_t k) const {
+  return k < parameters.size() ? pointer_join("/parameters", k)
+                               : pointer_join("/design/inner/parameters", k - parameters.size());
+}
+
+std::vector<OutputColumn> Study::selected_outputs() const {
+  if (!evaluator) throw std::logic_error("selected_outputs: the study's kind is not available");
+  const std::vector<OutputColumn> all = evaluator->outputs();
+  std::vector<OutputColumn> selected;
+  for (const std::size_t k : output_indices) selected.push_back(all[k]);
+  return selected;
 }
 
 namespace {
@@ -81,60 +103,15 @@ void inline_files(nlohmann::json& j, const fs::path& dir, const std::string& ptr
   }
 }
 
-DesignSpec parse_design(const nlohmann::json& doc) {
-  DesignSpec d;
-  if (!doc.contains("design")) return d;
-  const std::string ptr = "/design";
-  const nlohmann::json& j = require_object(doc["design"], ptr);
-  allow_only(j, ptr, {"type", "samples", "seed"});
-  if (j.contains("type")) {
-    const std::string t = string_at(j["type"], "/design/type");
-    const auto names = design_type_names();
-    std::size_t i = 0;
-    while (i < names.size() && names[i] != t) ++i;
-    if (i == names.size())
-      throw SpecError("/design/type", "unknown design type '" + t + "' (closest: '" + closest(t, names) +
-                                          "'; allowed: grid, zip, one_at_a_time, latin_hypercube, monte_carlo)", &j["type"]);
-    d.type = static_cast<DesignType>(i);
-  }
-  if (is_random(d.type)) {
-    d.samples = count_at(require_key(j, "samples", ptr), "/design/samples", 1);
-  } else if (j.contains("samples")) {
-    throw SpecError("/design/samples", "'samples' is used by latin_hypercube and monte_carlo designs only; a " +
-                                           design_type_name(d.type) + " design's size follows from its values");
-  }
-  if (j.contains("seed")) d.seed = count_at(j["seed"], "/design/seed", 0);
-  return d;
-}
-
-// The number of samples (a study of at most kMaxSamples) and, for a Latin hypercube, the memory
-// of its strata tables (4 bytes per sample and parameter; design.hpp), before the Design exists.
-void check_design_size(const Study& s) {
-  if (s.design.type == DesignType::grid) {
-    double n = 1;
-    for (const auto& p : s.parameters) n *= static_cast<double>(p.values.size());
-    if (auto why = beyond_limit(n, kMaxSamples, 0.0, "grid samples"); !why.empty()) throw SpecError("/parameters", why);
-  }
-  if (!is_random(s.design.type)) return;
-  const double n = static_cast<double>(s.design.samples);
-  const bool lhs = s.design.type == DesignType::latin_hypercube;
-  const double max = lhs ? 4294967295.0 : static_cast<double>(kMaxSamples);  // LHS strata are 32-bit
-  const double bytes = lhs ? 4.0 * static_cast<double>(s.parameters.size()) : 0.0;
-  if (auto why = beyond_limit(n, max, bytes, "samples"); !why.empty()) {
-    const nlohmann::json value = s.design.samples;
-    throw SpecError("/design/samples", why + (lhs ? " for the strata of a latin_hypercube of " +
-                                                        std::to_string(s.parameters.size()) + " parameters" : ""),
-                    &value);
-  }
-}
-
 void check_columns(const Study& s) {
   std::set<std::string> seen = {"sample", "status", "message"};
+  if (s.inner) seen.insert({"outer_sample", "inner_sample"});
   for (const auto& o : s.outputs) seen.insert(o);
   std::set<std::string> paths;
-  for (std::size_t i = 0; i < s.parameters.size(); ++i) {
-    const auto& p = s.parameters[i];
-    const std::string ptr = "/parameters/" + std::to_string(i);
+  const std::vector<const Parameter*> params = s.sample_parameters();
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    const auto& p = *params[i];
+    const std::string ptr = s.parameter_pointer(i);
     if (!paths.insert(p.path.text).second) throw SpecError(ptr + "/path", "the same path is given twice", nullptr);
     if (!seen.insert(p.column).second)
       throw SpecError(ptr, "column name '" + p.column + "' is already used; give this parameter a distinct 'name'");
@@ -147,29 +124,9 @@ nlohmann::json resolved_form(const Study& s, const nlohmann::json& doc) {
   r["description"] = doc.value("description", "");
   r["kind"] = s.kind;
   r["base"] = s.base;
-  r["design"] = {{"type", design_type_name(s.design.type)}};
-  if (is_random(s.design.type)) r["design"]["samples"] = s.design.samples, r["design"]["seed"] = s.design.seed;
+  r["design"] = resolved_design(s);
   r["parameters"] = nlohmann::json::array();
-  for (const auto& p : s.parameters) {
-    nlohmann::json e = {{"path", p.path.text}, {"name", p.column}};
-    if (p.distribution) {
-      const Distribution& d = *p.distribution;
-      e["distribution"] = {{"type", distribution_type_name(d.type)}};
-      if (d.type == DistributionType::choice) {
-        std::vector<double> probabilities;  // normalised weights, from the cumulative ones
-        for (std::size_t k = 0; k < d.cumulative.size(); ++k)
-          probabilities.push_back(d.cumulative[k] - (k == 0 ? 0.0 : d.cumulative[k - 1]));
-        e["distribution"]["values"] = d.choices, e["distribution"]["weights"] = probabilities;
-      } else {
-        if (d.type != DistributionType::uniform) e["distribution"]["mean"] = d.mean, e["distribution"]["std"] = d.std;
-        if (d.type != DistributionType::normal) e["distribution"]["min"] = d.min, e["distribution"]["max"] = d.max;
-      }
-    } else {
-      e["values"] = p.values;
-      if (s.design.type == DesignType::one_at_a_time) e["nominal"] = p.nominal;
-    }
-    r["parameters"].push_back(std::move(e));
-  }
+  for (const auto& p : s.parameters) r["parameters"].push_back(resolved_parameter(p, s.design.type));
   r["outputs"] = s.outputs;
   return r;
 }
@@ -239,12 +196,13 @@ Study parse_study(const nlohmann::json& doc, const ParseOptions& options) {
                              s.evaluator && options.require_available_kind};
   for (std::size_t i = 0; i < params.size(); ++i)
     s.parameters.push_back(parse_parameter(params[i], pointer_join("/parameters", i), ctx));
+  s.inner = parse_inner(doc, ctx);
 
   if (strict) {  // every required input is given by the base or a parameter
     for (const auto& in : inputs) {
       if (!in.required || s.base.contains(in.key)) continue;
       bool given = false;
-      for (const auto& p : s.parameters) given = given || p.path.steps[0].key == in.key;
+      for (const Parameter* p : s.sample_parameters()) given = given || p->path.steps[0].key == in.key;
       if (!given) throw SpecError("/base", "kind '" + s.kind + "' needs input '" + in.key + "' (" + in.description +
                                                "): set it in the base or make it a parameter");
     }
@@ -256,14 +214,7 @@ Study parse_study(const nlohmann::json& doc, const ParseOptions& options) {
     check_parameter_values(s, doc);
   }
 
-  if (s.design.type == DesignType::zip) {
-    for (std::size_t i = 1; i < s.parameters.size(); ++i)
-      if (s.parameters[i].values.size() != s.parameters[0].values.size())
-        throw SpecError(pointer_join(pointer_join("/parameters", i), "values"),
-                        "a zip design needs equal lengths: " + std::to_string(s.parameters[i].values.size()) +
-                            " values here, " + std::to_string(s.parameters[0].values.size()) + " in /parameters/0");
-  }
-  check_design_size(s);
+  check_design(s);
 
   if (s.evaluator) {
     const auto all = s.evaluator->outputs();
@@ -291,6 +242,7 @@ Study parse_study(const nlohmann::json& doc, const ParseOptions& options) {
     if (!o.is_array() || o.empty()) throw SpecError("/outputs", "must be a non-empty array of output names", &o);
     for (std::size_t i = 0; i < o.size(); ++i) s.outputs.push_back(string_at(o[i], pointer_join("/outputs", i)));
   }
+  parse_inner_summary(doc, s);
   check_columns(s);
   s.resolved = resolved_form(s, doc);
   s.hash = json_hash(s.resolved);
@@ -326,10 +278,15 @@ nlohmann::json resolve_sample(const Study& study, const std::vector<nlohmann::js
 nlohmann::json resolve_sample(const Study& study, const std::vector<nlohmann::json>& values,
                               const nlohmann::json& base) {
   nlohmann::json doc = base;
-  for (const bool layouts : {true, false})  // layouts first: they rebuild `fins`
-    for (std::size_t i = 0; i < study.parameters.size(); ++i)
-      if ((study.parameters[i].role != ParameterRole::plain) == layouts) apply_parameter(doc, study.parameters[i], values[i]);
+  apply_parameters(doc, study.sample_parameters(), values);
   return doc;
+}
+
+void apply_parameters(nlohmann::json& doc, const std::vector<const Parameter*>& params,
+                      const std::vector<nlohmann::json>& values) {
+  for (const bool layouts : {true, false})  // layouts first: they rebuild `fins`
+    for (std::size_t i = 0; i < params.size(); ++i)
+      if ((params[i]->role != ParameterRole::plain) == layouts) apply_parameter(doc, *params[i], values[i]);
 }
 
 }  // namespace spinfin::studies

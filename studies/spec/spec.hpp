@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "studies/aggregate/aggregate.hpp"
 #include "studies/kinds/evaluator.hpp"
 #include "studies/spec/parameter_path.hpp"
 #include "studies/spec/spec_error.hpp"
@@ -57,20 +58,39 @@ struct DesignSpec {
   std::uint64_t seed = 1;
 };
 
+// A nested design's inner sample set (docs/studies.md "Nested designs"): every outer point is
+// evaluated at each inner sample, and the inner samples are the same draws for every outer point
+// (common random numbers: they depend on the inner seed and the inner index only). `summary` is
+// how summary.csv aggregates the inner rows of one outer point.
+struct InnerDesign {
+  DesignSpec design;
+  std::vector<Parameter> parameters;
+  AggregateOptions summary;
+};
+
 struct Study {
   std::string name;
   std::string kind;
   nlohmann::json base;  // with files and "$file" references resolved inline
   std::vector<Parameter> parameters;
-  DesignSpec design;
+  DesignSpec design;                 // the (outer) design of `parameters`
+  std::optional<InnerDesign> inner;  // nested designs only
   std::vector<std::string> outputs;          // selected output columns, in evaluator order
   std::vector<std::size_t> output_indices;   // into evaluator->outputs()
   std::shared_ptr<const Evaluator> evaluator;  // null only when parsed without requiring the kind
   nlohmann::json resolved;  // the canonical resolved study (written to study.json, hashed)
   std::uint64_t hash = 0;   // json_hash(resolved)
 
-  // CSV header columns: sample, parameters, outputs, status, message.
+  // CSV header columns: sample, (nested: outer_sample, inner_sample,) parameters, inner
+  // parameters, outputs, status, message.
   std::vector<std::string> columns() const;
+  // Every parameter a sample gives a value to, in the order of Design::sample's values: the
+  // (outer) parameters, then the inner ones.
+  std::vector<const Parameter*> sample_parameters() const;
+  // The selected output columns (evaluator->outputs() at output_indices); needs the evaluator.
+  std::vector<OutputColumn> selected_outputs() const;
+  // The JSON pointer of sample_parameters()[k]: /parameters/k, or /design/inner/parameters/j.
+  std::string parameter_pointer(std::size_t k) const;
 };
 
 struct ParseOptions {
@@ -98,6 +118,9 @@ nlohmann::json resolve_sample(const Study& study, const std::vector<nlohmann::js
 // The same values applied to another document than the study's base (an optimizer's candidate).
 nlohmann::json resolve_sample(const Study& study, const std::vector<nlohmann::json>& values,
                               const nlohmann::json& base);
+// Applies values[i] of params[i] to `doc`: fin layouts first, then paths in order.
+void apply_parameters(nlohmann::json& doc, const std::vector<const Parameter*>& params,
+                      const std::vector<nlohmann::json>& values);
 // Applies one parameter's value to `doc` (a fin layout rebuilds the fins beside it). Throws
 // std::invalid_argument when the path does not exist in `doc`.
 void apply_parameter(nlohmann::json& doc, const Parameter& p, const nlohmann::json& value);

@@ -62,11 +62,15 @@ std::vector<Candidate> distribution_candidates(const Distribution& d, const std:
 
 void check_parameter_values(const Study& study, const nlohmann::json& doc) {
   if (!study.evaluator) return;
-  for (std::size_t i = 0; i < study.parameters.size(); ++i) {
-    const Parameter& p = study.parameters[i];
-    const std::string ptr = pointer_join("/parameters", i);
+  const std::vector<const Parameter*> params = study.sample_parameters();
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    const Parameter& p = *params[i];
+    const bool outer = i < study.parameters.size();  // else the inner set's (nested designs)
+    const std::string ptr = study.parameter_pointer(i);
+    const std::size_t k = outer ? i : i - study.parameters.size();
+    const nlohmann::json& entry = outer ? doc["parameters"][k] : doc["design"]["inner"]["parameters"][k];
     const std::vector<Candidate> candidates =
-        p.distribution ? distribution_candidates(*p.distribution, ptr) : list_candidates(p, doc["parameters"][i], ptr);
+        p.distribution ? distribution_candidates(*p.distribution, ptr) : list_candidates(p, entry, ptr);
     for (const auto& [where, value] : candidates) {
       nlohmann::json trial = study.base;
       try {

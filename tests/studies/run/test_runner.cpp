@@ -55,14 +55,14 @@ TEST(StudiesRunner, RowsAreInIndexOrderAndIndependentOfThreadsAndChunks) {
   EXPECT_EQ(run_to_string(s, 8), one);
   EXPECT_EQ(run_to_string(s, 2, 1), one);
   EXPECT_EQ(run_to_string(s, 3, 7), one);
-  // Row k is sample k with x = k and x_squared = k^2 (the evaluator's definition).
+  // Row k is sample k with x = k, x_squared = k^2 and x_above = k > 0 (the evaluator's definition).
   std::size_t pos = 0, k = 0;
   while (pos < one.size()) {
     const std::size_t eol = one.find('\n', pos);
     const std::string line = one.substr(pos, eol - pos);
     const std::string head = std::to_string(k) + "," + std::to_string(k) + ",";
-    if (k < 100) EXPECT_EQ(line, head + ",error,\"x below fail_below, as requested\"");  // message quoted: it has a comma
-    else EXPECT_EQ(line, head + std::to_string(k * k) + ",ok,");
+    if (k < 100) EXPECT_EQ(line, head + ",,error,\"x below fail_below, as requested\"");  // message quoted: it has a comma
+    else EXPECT_EQ(line, head + std::to_string(k * k) + ",true,ok,");
     pos = eol + 1, ++k;
   }
   EXPECT_EQ(k, 2000u);

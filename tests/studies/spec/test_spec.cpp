@@ -234,7 +234,7 @@ TEST(StudiesSpec, ReadyStudiesParseWithTheKindIndependentRules) {
     ++checked;
   }
   EXPECT_GE(checked, 4);
-  for (const char* f : {"default.json", "cant-bluntness.json", "lock-in-map.json", "dispersion.json"})
+  for (const char* f : {"default.json", "cant-bluntness.json", "lock-in-map.json", "dispersion.json", "lock-in-probability.json"})
     EXPECT_NO_THROW(load_study(dir / f)) << f;
 }
 
