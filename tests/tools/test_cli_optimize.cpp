@@ -144,6 +144,32 @@ TEST(CliOptimize, RefusesAnotherOptimizationsFolderAndBadFiles) {
   EXPECT_FALSE(fs::exists(dir.path() / "never"));
 }
 
+// An enumerated outer loop (as a fin count or layout would be): one optimization per value,
+// each with every start. Shifting x and y by s moves the constrained optimum by -s and leaves
+// its objective alone, so each case's best is the known optimum of its own shifted problem.
+TEST(CliOptimize, CasesAreOneOptimizationEach) {
+  TempDir dir("opt-cases");
+  json opt = rosenbrock_optimization(2, 3000);
+  opt["algorithm"] = "LN_COBYLA";
+  opt["stop"] = {{"max_evaluations", 3000}, {"x_tolerance", 1e-9}};
+  opt["cases"] = {{"path", "shift"}, {"values", {0, 0.25}}};
+  const std::string history = optimize(dir, opt, "c");
+  EXPECT_EQ(history.substr(0, history.find('\n')), "shift,start,evaluation,x,y,objective,disk,line,max_violation,feasible,status,message");
+  EXPECT_THAT(history, HasSubstr("\n0,1,0,"));     // case shift = 0, start 1
+  EXPECT_THAT(history, HasSubstr("\n0.25,1,0,"));  // case shift = 0.25, start 1
+  const json best = json::parse(slurp(dir.path() / "c/best.json"));
+  ASSERT_EQ(best["cases"].size(), 2u);
+  for (std::size_t c = 0; c < 2; ++c) {
+    const json& b = best["cases"][c];
+    const double shift = c == 0 ? 0.0 : 0.25;
+    EXPECT_EQ(b["case"]["shift"].get<double>(), shift);
+    EXPECT_TRUE(b["feasible"].get<bool>());
+    EXPECT_NEAR(b["variables"]["x"].get<double>(), kOptimumX - shift, 1e-5) << b.dump();
+    EXPECT_NEAR(b["variables"]["y"].get<double>(), kOptimumY - shift, 1e-5) << b.dump();
+    EXPECT_NEAR(b["objective"].get<double>(), kOptimumF, 1e-5);
+  }
+}
+
 // Every evaluation with x > 0.5 throws: those rows carry status error and the message, are
 // infeasible, and the run still finds the best feasible point on the allowed side.
 TEST(CliOptimize, FailedEvaluationsAreRowsNotCrashes) {
