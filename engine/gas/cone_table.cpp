@@ -78,14 +78,21 @@ ConeState exact(double mach, double angle, const PerfectGas& gas) {
           f.stagnation_pressure_ratio, f.status};
 }
 
-// Step back from the attached limit until Taylor-Maccoll finds the attached solution.
+// Step back from the attached limit until Taylor-Maccoll finds the attached solution; status
+// not_converged when none is found (just above sonic, where the limit itself tends to zero).
 ConeFlow solve_near_limit(double mach, double max_angle, const PerfectGas& gas) {
+  ConeFlow f;
   for (double eps = 1e-12; eps < 1e-3; eps *= 10.0) {
-    const ConeFlow f = taylor_maccoll(mach, max_angle * (1.0 - eps), gas);
+    f = taylor_maccoll(mach, max_angle * (1.0 - eps), gas);
     if (f.status != Status::detached) return f;
   }
-  throw std::runtime_error("cone table: no attached solution near the limit at Mach " +
-                           std::to_string(mach));
+  f.status = Status::not_converged;
+  return f;
+}
+
+std::array<double, kFields> fields_of(const ConeState& c) {
+  return {std::log(c.pressure_ratio), std::log(c.density_ratio), std::log(c.stagnation_pressure_ratio),
+          c.surface_mach, c.shock_angle};
 }
 
 }  // namespace
@@ -115,16 +122,27 @@ ConeSlice::ConeSlice(double mach, const PerfectGas& gas, int angle_nodes)
     // Below kSlenderConeLimit taylor_maccoll() answers with slender-cone theory: the direct
     // solver lost accuracy there (p/p_inf = 1.00063 for both 9.4e-6 and 7.5e-5 rad at M 14.49).
     const ConeFlow f = i == nodes_ - 1 ? solve_near_limit(mach, max_half_angle_, gas) : taylor_maccoll(mach, angle, gas);
-    if (f.status == Status::not_converged)  // never seen inside the gas domain: no silent node
-      throw std::runtime_error("cone table: Taylor-Maccoll did not converge at Mach " + std::to_string(mach) +
-                               ", half-angle " + std::to_string(angle) + " rad");
-    double* v = &values_[static_cast<std::size_t>(kFields * i)];
-    v[0] = std::log(f.surface_pressure_ratio);
-    v[1] = std::log(f.surface_density_ratio);
-    v[2] = std::log(f.stagnation_pressure_ratio);
-    v[3] = f.surface_mach / mach;
-    v[4] = f.shock_angle;
+    std::array<double, kFields> v{};
+    if (f.status == Status::not_converged) {
+      // Seen only just above sonic (M - 1 < 1e-7, outside every table grid): the node holds the
+      // modified-Newtonian state, and every lookup that touches it says not_converged.
+      v = fields_of(newtonian_fallback(mach, angle, Status::not_converged, gas));
+      not_converged_.resize(static_cast<std::size_t>(nodes_), 0);
+      not_converged_[static_cast<std::size_t>(i)] = 1;
+    } else {
+      v = {std::log(f.surface_pressure_ratio), std::log(f.surface_density_ratio), std::log(f.stagnation_pressure_ratio),
+           f.surface_mach, f.shock_angle};
+    }
+    v[3] /= mach;  // stored as Ms / M
+    std::copy(v.begin(), v.end(), values_.begin() + kFields * i);
   }
+}
+
+bool ConeSlice::touches_not_converged(int first) const {
+  if (not_converged_.empty()) return false;
+  for (int j = first; j < first + 4; ++j)
+    if (not_converged_[static_cast<std::size_t>(j)]) return true;
+  return false;
 }
 
 ConeState ConeSlice::at(double half_angle) const {
@@ -137,7 +155,9 @@ ConeState ConeSlice::at(double half_angle) const {
     const double* v = &values_[static_cast<std::size_t>(kFields * (st.first + j))];
     for (int k = 0; k < kFields; ++k) f[static_cast<std::size_t>(k)] += st.w[static_cast<std::size_t>(j)] * v[k];
   }
-  return from_fields(f, mach_, angle);
+  ConeState s = from_fields(f, mach_, angle);
+  if (touches_not_converged(st.first)) s.status = worse_status(s.status, Status::not_converged);
+  return s;
 }
 
 ConeTable::ConeTable(const PerfectGas& gas, const Grid& grid) : gas_(gas), grid_(grid) {
@@ -200,6 +220,10 @@ ConeSlice ConeTable::slice(double mach) const {
     s.max_half_angle_ += w * n.max_half_angle_;
     // Ms/M and beta are interpolated as stored; ln p, ln rho scale smoothly with Mach too.
     for (std::size_t k = 0; k < s.values_.size(); ++k) s.values_[k] += w * n.values_[k];
+    if (!n.not_converged_.empty()) {
+      s.not_converged_.resize(static_cast<std::size_t>(s.nodes_), 0);
+      for (std::size_t k = 0; k < n.not_converged_.size(); ++k) s.not_converged_[k] |= n.not_converged_[k];
+    }
   }
   return s;
 }
@@ -227,7 +251,10 @@ ConeState ConeTable::at(double mach, double half_angle) const {
   const double angle = std::max(half_angle, 0.0);
   const Cell c = cell(mach);
   if (angle > c.max_half_angle) return newtonian_fallback(mach, angle, Status::detached, gas_);
-  return from_fields(interpolate<kFields>(c, angle), mach, angle);
+  ConeState s = from_fields(interpolate<kFields>(c, angle), mach, angle);
+  for (const ConeSlice* n : c.nodes)
+    if (!n->not_converged_.empty()) s.status = worse_status(s.status, Status::not_converged);
+  return s;
 }
 
 std::optional<double> ConeTable::attached_pressure_ratio(double mach, double half_angle) const {

@@ -29,6 +29,10 @@
 // pressure, normal-shock entropy, shock angle pi/2 (never NaN). delta < 0 is clamped to 0 here:
 // expansion of leeward rays is the body model's business (engine/body/surface_flow.hpp).
 // A surface Mach below 1 (cones just under detachment) is flagged Status::subsonic_surface.
+// A node where Taylor-Maccoll does not converge (found by fuzzing only just above sonic,
+// M - 1 < 1e-7, below every table grid) holds the modified-Newtonian state and every lookup
+// that touches it reports Status::not_converged.
+#include <cstdint>
 #include <array>
 #include <memory>
 #include <mutex>
@@ -77,8 +81,11 @@ class ConeSlice {
   double mach_ = 0.0;
   PerfectGas gas_{};
   double max_half_angle_ = 0.0;
+  bool touches_not_converged(int first) const;  // any of nodes first..first+3
   // Per node: {ln p, ln rho, ln p0ratio, Ms/M, beta}, nodes uniform in t.
   std::vector<double> values_;
+  // Per node, 1 where Taylor-Maccoll did not converge (empty when every node did).
+  std::vector<std::uint8_t> not_converged_;
   int nodes_ = 0;
 };
 

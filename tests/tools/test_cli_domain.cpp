@@ -37,6 +37,22 @@ TEST(CliDomain, TheIssuesReproducersAnswerOrNameTheOption) {
   expect_usage_error("cone --gamma 1.000000000001 --mach 50 --half-angle 20.0819", {"--gamma", "1.000000000001"});
 }
 
+TEST(CliDomain, TheFuzzersReproducersAnswerWithAStatus) {
+  // Found by tools/fuzz (spinfin_fuzz --seed 1): just above sonic the tangent-cone slice threw
+  // "cone table: Taylor-Maccoll did not converge" / "no attached solution near the limit", exit
+  // 1, in body, crossflow and fins. They answer now, the status saying the numbers are not ok.
+  for (const std::string& args : std::initializer_list<std::string>{
+           "body --mach 1.0000000100000195 --half-angle 1.001751384990296e-06 --bluntness 0.99999899982680851 --alpha 1.000000000000044",
+        "crossflow --mach 1.0000000099999999 --half-angle 1.0046648650847167e-06 --bluntness 8.3984494961481255e-09 "
+        "--alpha 89.929865012495924 --gamma 1.0100000004850749 --decay-start-deg 9.9999999999999995e-07",
+        "fins --vehicle " + source_path("configs/vehicles/rvrtv.json") + " --mach 1.0000000814975514 --alpha 59.999999999997321 --cant 30"}) {
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
+    EXPECT_NE(r.out.find("\"status\": "), std::string::npos) << r.out;
+    EXPECT_EQ(null_under_ok(r.out), "") << args << "\n" << r.out;
+  }
+}
+
 TEST(CliDomain, NoNullUnderStatusOkAtTheCorners) {
   int runs = 0;
   for (const char* gamma : {"1.01", "1.4", "1.6666666666666667"})

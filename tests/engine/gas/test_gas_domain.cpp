@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "engine/core/units.hpp"
+#include "engine/gas/cone_table.hpp"
 #include "engine/gas/oblique_shock.hpp"
 #include "engine/gas/prandtl_meyer.hpp"
 #include "engine/gas/taylor_maccoll.hpp"
@@ -94,6 +95,27 @@ TEST(GasDomain, TheIssuesReproducersReturn) {
   EXPECT_THROW(oblique_shock(1e308, deg_to_rad(57.8)), std::invalid_argument);
   EXPECT_THROW(expansion(50.0, 1.0, PerfectGas{1.0000000000000002}), std::invalid_argument);
   EXPECT_THROW(taylor_maccoll(50.0, deg_to_rad(20.0819), PerfectGas{1.000000000001}), std::invalid_argument);
+}
+
+TEST(GasDomain, AConeSliceJustAboveSonicReportsItsUnconvergedNodes) {
+  // Found by tools/fuzz (spinfin body --mach 1.0000000100000195 ...): at M - 1 = 1e-8 some
+  // Taylor-Maccoll nodes of a slice do not converge and the build threw ("cone table:
+  // Taylor-Maccoll did not converge", exit 1). Now the slice is built, those nodes say
+  // not_converged through every lookup that touches them, and nothing is non-finite.
+  const ConeSlice slice(1.0000000100000195);
+  int not_converged = 0;
+  for (int i = 0; i <= 200; ++i) {
+    const double angle = slice.max_half_angle() * i / 200.0;
+    const ConeState s = slice.at(angle);
+    EXPECT_TRUE(finite({s.pressure_ratio, s.density_ratio, s.stagnation_pressure_ratio, s.surface_mach, s.shock_angle}))
+        << angle;
+    not_converged += s.status == Status::not_converged;
+  }
+  EXPECT_GT(not_converged, 0) << "the reproducer's nodes converge now: find another Mach for this test";
+  // A slice at a Mach where every node converges reports no such status (the flag is per node,
+  // not per slice).
+  const ConeSlice fine(1.5);
+  for (int i = 0; i < 200; ++i) EXPECT_NE(fine.at(fine.max_half_angle() * i / 200.0).status, Status::not_converged) << i;
 }
 
 }  // namespace
