@@ -4,10 +4,17 @@ find_package(PNG REQUIRED)  # tests/support/png.cpp decodes the figures to check
 include(GoogleTest)
 file(GLOB_RECURSE SPINFIN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(spinfin_tests ${SPINFIN_TEST_SOURCES})
-target_link_libraries(spinfin_tests PRIVATE spinfin_studies spinfin_engine nlohmann_json::nlohmann_json GTest::gtest_main PNG::PNG)
+target_link_libraries(spinfin_tests PRIVATE spinfin_fuzzing spinfin_studies spinfin_engine nlohmann_json::nlohmann_json GTest::gtest_main PNG::PNG)
 # CLI tests run the real executable; paths are passed in so tests work from any build folder.
 target_compile_definitions(spinfin_tests PRIVATE
   SPINFIN_EXE="$<TARGET_FILE:spinfin>"
   SPINFIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(spinfin_tests spinfin)
 gtest_discover_tests(spinfin_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The fuzz campaign CI runs (issue 11 item 8): a fixed budget, seed 1, about a minute; every
+# failure leaves a reproducer in build/fuzz/reproducers. Longer campaigns: spinfin_fuzz --help.
+add_dependencies(spinfin_tests spinfin_fuzz)
+add_test(NAME fuzz.readers_and_commands
+         COMMAND spinfin_fuzz --seed 1 --inputs 3000 --commands 300 --work ${PROJECT_BINARY_DIR}/fuzz)
+set_tests_properties(fuzz.readers_and_commands PROPERTIES TIMEOUT 900)

@@ -16,3 +16,19 @@ if(SPINFIN_BUILD_BENCH)
   target_link_libraries(spinfin_bench PRIVATE spinfin_studies spinfin_engine benchmark::benchmark_main)
   set_target_properties(spinfin_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
+
+# The mutation fuzzer (issue 11 item 8): its parts are a library so the tests can check the
+# mutators and verdicts; CI runs a fixed budget of it (tests/CMakeLists.txt).
+file(GLOB SPINFIN_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*.cpp)
+list(FILTER SPINFIN_FUZZ_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+add_library(spinfin_fuzzing STATIC ${SPINFIN_FUZZ_SOURCES})
+target_link_libraries(spinfin_fuzzing PUBLIC spinfin_studies spinfin_engine nlohmann_json::nlohmann_json)
+add_executable(spinfin_fuzz fuzz/main.cpp)
+target_link_libraries(spinfin_fuzz PRIVATE spinfin_fuzzing)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(spinfin_fuzz PRIVATE CLI11::CLI11)
+endif()
+set_target_properties(spinfin_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_compile_definitions(spinfin_fuzz PRIVATE SPINFIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SPINFIN_EXE="$<TARGET_FILE:spinfin>")
+add_dependencies(spinfin_fuzz spinfin)
