@@ -11,6 +11,7 @@
 
 #include <boost/numeric/odeint.hpp>
 
+#include "engine/core/number_text.hpp"
 #include "engine/core/root.hpp"
 #include "engine/core/units.hpp"
 #include "engine/flight/resonance_metrics.hpp"
@@ -144,12 +145,6 @@ std::string flight_message(const FlightResult& out, const std::string& error) {
   return msg;
 }
 
-// 600, 0.05, 1e-09: a budget as the user wrote it.
-std::string short_number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
 
 // Thrown inside fly() when the state or a row stops being finite.
 struct NonFinite {};

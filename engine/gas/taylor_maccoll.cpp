@@ -6,12 +6,12 @@
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
+#include "engine/core/number_text.hpp"
 #include "engine/core/root.hpp"
 #include "engine/gas/isentropic.hpp"
 #include "engine/gas/normal_shock.hpp"
@@ -127,9 +127,7 @@ ConeFlow surface_state(double mach, double beta, const Surface& s, double p0_rat
 void require_cone_mach(double mach) {
   require_supersonic(mach, "Taylor-Maccoll");
   if (!(mach >= kMinMach)) {
-    char excess[32];
-    std::snprintf(excess, sizeof excess, "%g", mach - 1.0);
-    throw std::invalid_argument(std::string("Taylor-Maccoll: Mach 1 + ") + excess +
+    throw std::invalid_argument("Taylor-Maccoll: Mach 1 + " + short_number(mach - 1.0) +
                                 " is closer to 1 than the solver resolves (it needs Mach >= 1 + 1e-8)");
   }
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/body/crossflow.hpp"
+#include "engine/core/number_text.hpp"
 #include "engine/core/units.hpp"
 #include "engine/gas/cone_table.hpp"
 #include "engine/gas/taylor_maccoll.hpp"
@@ -15,12 +16,6 @@
 namespace spinfin::studies {
 
 namespace {
-
-std::string text(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
 
 class CrossflowEvaluator final : public Evaluator {
  public:
@@ -55,8 +50,8 @@ class CrossflowEvaluator final : public Evaluator {
     const double bluntness = number_input(sample, "bluntness");
     const double alpha_deg = number_input(sample, "alpha_deg");
     const double gamma = number_input(sample, "gamma", gas::kAirGamma);
-    if (!(mach > 1.0)) throw std::invalid_argument("mach " + text(mach) + " is not > 1");
-    if (!(bluntness >= 0.0 && bluntness < 1.0)) throw std::invalid_argument("bluntness " + text(bluntness) + " is outside [0, 1)");
+    if (!(mach > 1.0)) throw std::invalid_argument("mach " + short_number(mach) + " is not > 1");
+    if (!(bluntness >= 0.0 && bluntness < 1.0)) throw std::invalid_argument("bluntness " + short_number(bluntness) + " is outside [0, 1)");
     const gas::PerfectGas g{gamma};
     gas::require_valid(g);
 
@@ -65,8 +60,8 @@ class CrossflowEvaluator final : public Evaluator {
     const double max_deg = rad_to_deg(gas::max_cone_half_angle(mach, g));
     if (!(half_angle_deg > 0.0 && half_angle_deg < max_deg)) {
       r.status = Status::detached;
-      r.message = "half-angle " + text(half_angle_deg) + " deg outside (0, " + text(max_deg) +
-                  ") deg: no attached cone shock at Mach " + text(mach);
+      r.message = "half-angle " + short_number(half_angle_deg) + " deg outside (0, " + short_number(max_deg) +
+                  ") deg: no attached cone shock at Mach " + short_number(mach);
       return r;
     }
 
@@ -81,7 +76,7 @@ class CrossflowEvaluator final : public Evaluator {
     const double step_deg = number_input(sample, "step_deg", body::kDefaultRollStepDeg);
     const double intervals = 180.0 / step_deg;
     if (!(step_deg > 0.0) || std::abs(intervals - std::round(intervals)) > 1e-9 * intervals)
-      throw std::invalid_argument("step_deg " + text(step_deg) + " does not divide 180 deg");
+      throw std::invalid_argument("step_deg " + short_number(step_deg) + " does not divide 180 deg");
     opt.step = deg_to_rad(step_deg);
     opt.decay_start = deg_to_rad(number_input(sample, "decay_start_deg", body::kDefaultDecayStartDeg));
 
@@ -114,7 +109,7 @@ class CrossflowEvaluator final : public Evaluator {
     r.status = d.status;
     if (d.status != Status::ok)
       r.message = std::to_string(d.affected_rolls.size()) + " of " + std::to_string(d.nodes.size()) +
-                  " roll nodes not ok, first at phi = " + text(rad_to_deg(d.affected_rolls.front())) + " deg";
+                  " roll nodes not ok, first at phi = " + short_number(rad_to_deg(d.affected_rolls.front())) + " deg";
     for (double& v : r.values)
       if (!std::isfinite(v)) v = kNoValue;
     return r;

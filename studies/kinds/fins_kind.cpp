@@ -7,10 +7,10 @@
 // canonical JSON and entropy model).
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 
+#include "engine/core/number_text.hpp"
 #include "engine/core/status.hpp"
 #include "engine/core/units.hpp"
 #include "engine/fins/fits.hpp"
@@ -23,12 +23,6 @@ namespace spinfin::studies {
 namespace {
 
 using fins::kRollSamples;  // as `spinfin fins`
-
-std::string text(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
 
 body::EntropyModel entropy_of(const nlohmann::json& sample) {
   auto it = sample.find("entropy");
@@ -90,8 +84,8 @@ class FinsEvaluator final : public Evaluator {
     const double alpha_deg = number_input(sample, "alpha_deg");
     const double cant_deg = number_input(sample, "cant_deg", 0.0);
     const double roll_deg = number_input(sample, "roll_deg", 0.0);
-    if (!(mach > 1.0)) throw std::invalid_argument("mach " + text(mach) + " is not > 1");
-    if (!(alpha_deg >= 0.0 && alpha_deg <= 60.0)) throw std::invalid_argument("alpha_deg " + text(alpha_deg) + " is outside [0, 60]");
+    if (!(mach > 1.0)) throw std::invalid_argument("mach " + short_number(mach) + " is not > 1");
+    if (!(alpha_deg >= 0.0 && alpha_deg <= 60.0)) throw std::invalid_argument("alpha_deg " + short_number(alpha_deg) + " is outside [0, 60]");
     if (!sample.contains("vehicle")) throw std::invalid_argument("input 'vehicle' is missing");
     const body::EntropyModel entropy = entropy_of(sample);
     const VehicleSpec vehicle = parse_vehicle(sample.at("vehicle"), "vehicle");

@@ -19,10 +19,10 @@ const body::SurfaceFlow& blunt_cone_at_mach_10() {
 }
 
 // One full distribution: 37 nodes at 5 deg, blunt 10 deg cone, Mach 10, alpha 5 deg.
-void BM_Crossflow(benchmark::State& state) {
+void crossflow_with(benchmark::State& state, body::EntropyModel entropy) {
   const body::SurfaceFlow& flow = blunt_cone_at_mach_10();
   body::CrossflowOptions o;
-  o.entropy = body::EntropyModel::blunt;
+  o.entropy = entropy;
   double alpha = deg_to_rad(5.0);
   for (auto _ : state) {
     benchmark::DoNotOptimize(alpha);
@@ -30,21 +30,12 @@ void BM_Crossflow(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
+void BM_Crossflow(benchmark::State& state) { crossflow_with(state, body::EntropyModel::blunt); }
 BENCHMARK(BM_Crossflow);
 
 // The same with the continuous `auto` entropy: one entropy-layer swallowing solution (64 Simpson
 // panels of Rotta's mass balance) per distribution on top.
-void BM_CrossflowAutoEntropy(benchmark::State& state) {
-  const body::SurfaceFlow& flow = blunt_cone_at_mach_10();
-  body::CrossflowOptions o;
-  o.entropy = body::EntropyModel::automatic;
-  double alpha = deg_to_rad(5.0);
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(alpha);
-    benchmark::DoNotOptimize(body::crossflow(flow, alpha, o));
-  }
-  state.SetItemsProcessed(state.iterations());
-}
+void BM_CrossflowAutoEntropy(benchmark::State& state) { crossflow_with(state, body::EntropyModel::automatic); }
 BENCHMARK(BM_CrossflowAutoEntropy);
 
 // Fin-side use: the local flow at an arbitrary roll angle from a distribution.

@@ -2,8 +2,8 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 
+#include "engine/core/number_text.hpp"
 #include "tools/fuzz/json_mutator.hpp"
 
 namespace spinfin::fuzz {
@@ -12,12 +12,8 @@ namespace {
 
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
-// %.17g: every bit of the double reaches the command.
-std::string number_text(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
+// Every bit of the double reaches the command.
+std::string number_text(double x) { return exact_number(x); }
 
 std::string option_value(const NumericOption& o, std::mt19937_64& rng) {
   const double lo = o.lo, hi = std::isfinite(o.hi) ? o.hi : 1e12;
