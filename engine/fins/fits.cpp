@@ -1,6 +1,7 @@
 #include "engine/fins/fits.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -79,6 +80,21 @@ PairRoll roll_coefficients(const FinSet& set, const RollFlow& flow, double frees
     cl.push_back(fin_set_loads(set, flow, freestream_mach, phi, control_cant, options).roll_moment);
   }
   return project_roll(cl);
+}
+
+RollSweep roll_sweep(const FinSet& set, const RollFlow& flow, double freestream_mach, double control_cant,
+                     int samples, const PanelOptions& options) {
+  RollSweep s;
+  for (int k = 0; k < samples; ++k) {
+    const FinSetLoads l = fin_set_loads(set, flow, freestream_mach, 2.0 * kPi * k / samples, control_cant, options);
+    s.roll_moment.push_back(l.roll_moment);
+    s.roll_damping += l.roll_damping / samples;
+    s.pitch_damping += l.pitch_damping / samples;
+    s.peak_fin_normal_force = std::max(s.peak_fin_normal_force, l.peak_fin_normal_force);
+    s.status = worse_status(s.status, l.status);
+  }
+  s.roll = project_roll(s.roll_moment);
+  return s;
 }
 
 PairRoll pair_roll_from_fourier(const FourierFit& fin, double roll_arm, double cant) {

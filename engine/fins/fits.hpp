@@ -75,6 +75,20 @@ struct PairRoll {
 // count > 8).
 PairRoll project_roll(const std::vector<double>& cl);
 
+// The fin set's loads over `samples` roll orientations at one Mach, incidence and cant: Cl(phi)
+// projected on eq. 2's form, the roll means of the damping derivatives, the largest one-fin
+// normal force and the worst panel status. What `spinfin fins` and the `fins` kind report.
+struct RollSweep {
+  PairRoll roll;
+  std::vector<double> roll_moment;   // Cl at each orientation
+  double roll_damping = 0.0;         // roll-mean C_lp, per rad (fin_loads.hpp)
+  double pitch_damping = 0.0;        // roll-mean fins' C_mq, per rad
+  double peak_fin_normal_force = 0.0;
+  Status status = Status::ok;
+};
+RollSweep roll_sweep(const FinSet& set, const RollFlow& flow, double freestream_mach, double control_cant,
+                     int samples = kRollSamples, const PanelOptions& options = {});
+
 // Roll coefficients of any fin set at one Mach/incidence: Cl(phi) from the N-fin sum on
 // `samples` roll orientations, projected on eq. 2's form.
 PairRoll roll_coefficients(const FinSet& set, const RollFlow& flow, double freestream_mach,

@@ -76,7 +76,8 @@ class FinsEvaluator final : public Evaluator {
             {"max_fin_normal_coefficient", "max over fins and roll orientations of one fin's |C_N|, on q S"},
             {"clp_per_rad", "roll damping C_lp = dC_l/dp_hat, p_hat = p d / (2V), per rad, mean over the roll orientations"},
             {"cl_phi4", "sin 4phi amplitude of the rolling moment (kept by four fins at zero cant)"},
-            {"entropy_swallowed_fraction", "share of the nose's entropy layer swallowed by the boundary layer at the fin station (1 sharp, 0 blunt)"}};
+            {"entropy_swallowed_fraction", "share of the nose's entropy layer swallowed by the boundary layer at the fin station (1 sharp, 0 blunt)"},
+            {"cmq_per_rad", "the fins' pitch damping C_mq = dC_m/dq_hat, q_hat = q d / (2V), per rad, about the moment reference, mean over the roll orientations (the flights add it to the body's)"}};
   }
 
   Row evaluate(const nlohmann::json& sample, SampleContext& ctx) const override {
@@ -100,18 +101,10 @@ class FinsEvaluator final : public Evaluator {
 
     const double alpha = deg_to_rad(alpha_deg), cant = deg_to_rad(cant_deg);
     const fins::RollFlow flow = in->flow.at(mach, alpha);
-    Status worst = Status::ok;
-    std::vector<double> cl;
-    double max_cn = 0.0, clp = 0.0;
-    for (int k = 0; k < kRollSamples; ++k) {
-      const fins::FinSetLoads l =
-          fins::fin_set_loads(in->fins, flow, mach, 2.0 * kPi * k / kRollSamples, cant, in->options);
-      cl.push_back(l.roll_moment);
-      clp += l.roll_damping / kRollSamples;
-      max_cn = std::max(max_cn, l.peak_fin_normal_force);
-      worst = worse_status(worst, l.status);
-    }
-    const fins::PairRoll r = fins::project_roll(cl);
+    const fins::RollSweep sweep = fins::roll_sweep(in->fins, flow, mach, cant, kRollSamples, in->options);
+    Status worst = sweep.status;
+    const fins::PairRoll& r = sweep.roll;
+    const std::vector<double>& cl = sweep.roll_moment;
     // Cl_delta with respect to the movable fins' cant; a set without movable fins is treated as
     // all-movable, so the derivative is that of a common cant change about the fins' own cants.
     fins::FinSet deriv_set = in->fins;
@@ -133,7 +126,8 @@ class FinsEvaluator final : public Evaluator {
     const bool no_cant_roll = !(std::abs(r.cl_cant) > 1e-9 * scale);
     const double ratio = no_cant_roll ? kNoValue : std::abs(r.cl_phi1) / std::abs(r.cl_cant);
     row.values = {r.cl_cant, cl_delta_per_deg, r.cl_phi1, r.cl_phi2, ratio, r.rms_residual,
-                  at.yaw_moment, at.pitch_moment, max_cn, clp, r.cl_phi4, vehicle::entropy_swallowed_fraction(vehicle, model, mach)};
+                  at.yaw_moment, at.pitch_moment, sweep.peak_fin_normal_force, sweep.roll_damping, r.cl_phi4,
+                  vehicle::entropy_swallowed_fraction(vehicle, model, mach), sweep.pitch_damping};
     for (double& v : row.values)
       if (!std::isfinite(v)) v = kNoValue;
     row.status = worst;

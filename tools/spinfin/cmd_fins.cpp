@@ -147,18 +147,11 @@ void register_fins(CLI::App& app) {
     const fins::TableInputs in = inputs_from(o->model);
     const double alpha = deg_to_rad(o->alpha_deg), cant = deg_to_rad(o->cant_deg), roll = deg_to_rad(o->roll_deg);
     const fins::RollFlow flow = in.flow.at(o->mach, alpha);
-    Status worst = Status::ok;
-    std::vector<double> cl;
     constexpr int kSamples = fins::kRollSamples;
-    double clp = 0.0, cmq = 0.0;
-    for (int k = 0; k < kSamples; ++k) {
-      const fins::FinSetLoads l = fins::fin_set_loads(in.fins, flow, o->mach, 2.0 * kPi * k / kSamples, cant, in.options);
-      cl.push_back(l.roll_moment);
-      clp += l.roll_damping / kSamples;
-      cmq += l.pitch_damping / kSamples;
-      worst = worse_status(worst, l.status);
-    }
-    const fins::PairRoll r = fins::project_roll(cl);
+    const fins::RollSweep sweep = fins::roll_sweep(in.fins, flow, o->mach, cant, kSamples, in.options);
+    Status worst = sweep.status;
+    const fins::PairRoll& r = sweep.roll;
+    const double clp = sweep.roll_damping, cmq = sweep.pitch_damping;
     const double cl_delta = fins::cant_coefficient(in.fins, flow, o->mach, cant, kSamples, in.options);
     std::size_t which = 0;
     for (std::size_t i = 0; i < in.fins.fins.size(); ++i)

@@ -67,11 +67,16 @@ TEST(FinsEvaluator, MatchesTheEngineCalledDirectly) {
   EXPECT_DOUBLE_EQ(r.values[column("cn_pitch")], at.pitch_moment);
   EXPECT_GE(r.values[column("max_fin_normal_coefficient")], at.peak_fin_normal_force);
   EXPECT_DOUBLE_EQ(r.values[column("cl_phi4")], p.cl_phi4);
-  double clp = 0.0;  // roll damping, mean over the 72 roll orientations
-  for (int k = 0; k < 72; ++k)
-    clp += fins::fin_set_loads(in.fins, flow, 10.0, 2.0 * kPi * k / 72, cant, in.options).roll_damping / 72;
+  double clp = 0.0, cmq = 0.0;  // roll and the fins' pitch damping, means over the 72 roll orientations
+  for (int k = 0; k < 72; ++k) {
+    const fins::FinSetLoads l = fins::fin_set_loads(in.fins, flow, 10.0, 2.0 * kPi * k / 72, cant, in.options);
+    clp += l.roll_damping / 72;
+    cmq += l.pitch_damping / 72;
+  }
   EXPECT_NEAR(r.values[column("clp_per_rad")], clp, 1e-15);
   EXPECT_LT(clp, 0.0);
+  EXPECT_NEAR(r.values[column("cmq_per_rad")], cmq, 1e-15);
+  EXPECT_LT(cmq, 0.0);  // fins aft of the reference damp pitching
   EXPECT_EQ(cache.size(), 1u);  // the vehicle's surface-flow model, built once
   run(json{{"mach", 6}, {"alpha_deg", 4}, {"vehicle", v}}, cache);
   EXPECT_EQ(cache.size(), 1u);  // same vehicle, other flow: shared
