@@ -1,10 +1,10 @@
 #include "studies/scenario/flight_output.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <optional>
 #include <numbers>
-#include <sstream>
 #include <string>
 
 #include "engine/core/atomic_file.hpp"
@@ -18,39 +18,83 @@ nlohmann::ordered_json finite_or_null(double x) {
 }
 }  // namespace
 
-void write_trajectory_csv(std::ostream& out, const flight::FlightResult& r) {
-  out << "time_s,altitude_m,downrange_m,speed_m_s,flight_path_angle_deg,mach,"
-         "dynamic_pressure_Pa,alpha_total_deg,roll_orientation_deg,p_deg_s,q_deg_s,r_deg_s,"
-         "spin_hz,omega_n_rad_s,critical_spin_rad_s,p_over_omega_n,p_over_p_crit,cant_deg,"
-         "cant_command_deg,spin_command_hz,fin_roll_coefficient,fin_normal_force_N,status,"
-         "total_alpha_deg,pitch_frequency_hz,spin_to_pitch_frequency_ratio,reynolds_per_m,"
-         "entropy_swallowed_fraction,clp_per_rad,cmq_per_rad,roll_drive_at_critical_rad_s2,roll_hold_min_rad_s2,"
-         "roll_hold_max_rad_s2\n";
-  const auto old_precision = out.precision(10);
-  for (const flight::TrajectoryRow& w : r.rows) {
-    out << w.time_s << ',' << w.altitude_m << ',' << w.downrange_m << ',' << w.speed_m_s << ','
-        << rad_to_deg(w.flight_path_angle) << ',' << w.mach << ',' << w.dynamic_pressure_Pa << ','
-        << rad_to_deg(w.alpha_total) << ',' << rad_to_deg(w.roll_orientation) << ','
-        << rad_to_deg(w.body_rates.x()) << ',' << rad_to_deg(w.body_rates.y()) << ','
-        << rad_to_deg(w.body_rates.z()) << ',' << w.body_rates.x() / (2.0 * std::numbers::pi)
-        << ',' << w.omega_n << ',' << w.critical_spin << ',' << w.spin_over_omega_n << ','
-        << w.spin_over_critical << ',' << rad_to_deg(w.cant) << ',' << rad_to_deg(w.cant_command)
-        << ',' << w.spin_command / (2.0 * std::numbers::pi) << ',' << w.fin_roll_coefficient
-        << ',' << w.fin_normal_force_N << ',' << status_name(w.status) << ','
-        // The plotting names (duplicates of alpha_total_deg, omega_n in Hz, p_over_omega_n).
-        << rad_to_deg(w.alpha_total) << ',' << w.omega_n / (2.0 * std::numbers::pi) << ','
-        << w.spin_over_omega_n << ',' << w.reynolds_per_m << ',';
-    if (w.entropy_swallowed_fraction) out << *w.entropy_swallowed_fraction;  // empty: linear aerodynamics
-    out << ',' << w.roll_damping << ',' << w.pitch_damping << ',';
-    // The roll equation at p_crit, evaluated in the resonance band only (empty elsewhere).
-    if (w.roll_balance.evaluated)
-      out << w.roll_balance.drive << ',' << w.roll_balance.hold_low << ',' << w.roll_balance.hold_high;
-    else
-      out << ",,";
-    out << '\n';
-  }
-  out.precision(old_precision);
+namespace {
+// One cell as the CSV has always printed it: an ostream at precision 10, i.e. printf's %.10g
+// (C++ [charconv]: to_chars with chars_format::general and a precision is printf's %.*g in the C
+// locale). to_chars into one buffer instead of the ostream's locale-aware num_put: the same
+// bytes at a fraction of the cost (docs/performance.md, `spinfin fly` profile).
+void append_g10(std::string& out, double x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 10);
+  out.append(buf, r.ptr);
 }
+
+// One row's cells (see the header in trajectory_csv), ending in '\n'.
+void append_trajectory_row(std::string& out, const flight::TrajectoryRow& w) {
+  auto cell = [&out](double x) {
+    append_g10(out, x);
+    out += ',';
+  };
+  cell(w.time_s);
+  cell(w.altitude_m);
+  cell(w.downrange_m);
+  cell(w.speed_m_s);
+  cell(rad_to_deg(w.flight_path_angle));
+  cell(w.mach);
+  cell(w.dynamic_pressure_Pa);
+  cell(rad_to_deg(w.alpha_total));
+  cell(rad_to_deg(w.roll_orientation));
+  cell(rad_to_deg(w.body_rates.x()));
+  cell(rad_to_deg(w.body_rates.y()));
+  cell(rad_to_deg(w.body_rates.z()));
+  cell(w.body_rates.x() / (2.0 * std::numbers::pi));
+  cell(w.omega_n);
+  cell(w.critical_spin);
+  cell(w.spin_over_omega_n);
+  cell(w.spin_over_critical);
+  cell(rad_to_deg(w.cant));
+  cell(rad_to_deg(w.cant_command));
+  cell(w.spin_command / (2.0 * std::numbers::pi));
+  cell(w.fin_roll_coefficient);
+  cell(w.fin_normal_force_N);
+  out += status_name(w.status);
+  out += ',';
+  // The plotting names (duplicates of alpha_total_deg, omega_n in Hz, p_over_omega_n).
+  cell(rad_to_deg(w.alpha_total));
+  cell(w.omega_n / (2.0 * std::numbers::pi));
+  cell(w.spin_over_omega_n);
+  cell(w.reynolds_per_m);
+  if (w.entropy_swallowed_fraction) append_g10(out, *w.entropy_swallowed_fraction);  // empty: linear aerodynamics
+  out += ',';
+  cell(w.roll_damping);
+  cell(w.pitch_damping);
+  // The roll equation at p_crit, evaluated in the resonance band only (empty elsewhere).
+  if (w.roll_balance.evaluated) {
+    cell(w.roll_balance.drive);
+    cell(w.roll_balance.hold_low);
+    append_g10(out, w.roll_balance.hold_high);
+  } else {
+    out += ",,";
+  }
+  out += '\n';
+}
+}  // namespace
+
+std::string trajectory_csv(const flight::FlightResult& r) {
+  std::string out =
+      "time_s,altitude_m,downrange_m,speed_m_s,flight_path_angle_deg,mach,"
+      "dynamic_pressure_Pa,alpha_total_deg,roll_orientation_deg,p_deg_s,q_deg_s,r_deg_s,"
+      "spin_hz,omega_n_rad_s,critical_spin_rad_s,p_over_omega_n,p_over_p_crit,cant_deg,"
+      "cant_command_deg,spin_command_hz,fin_roll_coefficient,fin_normal_force_N,status,"
+      "total_alpha_deg,pitch_frequency_hz,spin_to_pitch_frequency_ratio,reynolds_per_m,"
+      "entropy_swallowed_fraction,clp_per_rad,cmq_per_rad,roll_drive_at_critical_rad_s2,roll_hold_min_rad_s2,"
+      "roll_hold_max_rad_s2\n";
+  out.reserve(out.size() + r.rows.size() * 400);  // a table-aero row is ~350 characters
+  for (const flight::TrajectoryRow& w : r.rows) append_trajectory_row(out, w);
+  return out;
+}
+
+void write_trajectory_csv(std::ostream& out, const flight::FlightResult& r) { out << trajectory_csv(r); }
 
 namespace {
 // One damping derivative: the scenario's value (null when a model supplies it), where it came
@@ -117,9 +161,7 @@ nlohmann::ordered_json flight_summary_json(const flight::FlightResult& r, const 
 }
 
 void write_flight_outputs(const std::filesystem::path& dir, const flight::FlightResult& r, const FlightScenario& s) {
-  std::ostringstream csv;
-  write_trajectory_csv(csv, r);
-  write_files_atomically({{dir / "trajectory.csv", csv.str()}, {dir / "summary.json", flight_summary_json(r, s).dump(2) + "\n"}});
+  write_files_atomically({{dir / "trajectory.csv", trajectory_csv(r)}, {dir / "summary.json", flight_summary_json(r, s).dump(2) + "\n"}});
 }
 
 }  // namespace spinfin::studies

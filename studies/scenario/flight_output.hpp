@@ -3,6 +3,7 @@
 // the summary JSON (keys listed in docs/resonance-metrics.md; never NaN).
 #include <filesystem>
 #include <ostream>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -11,6 +12,8 @@
 
 namespace spinfin::studies {
 
+// The text of trajectory.csv: header, then one line per row, numbers as printf's %.10g.
+std::string trajectory_csv(const flight::FlightResult& r);
 void write_trajectory_csv(std::ostream& out, const flight::FlightResult& r);
 nlohmann::ordered_json flight_summary_json(const flight::FlightResult& r);
 // Where the damping came from: roll_damping_per_rad / pitch_damping_per_rad (the scenario's
