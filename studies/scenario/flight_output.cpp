@@ -1,7 +1,6 @@
 #include "studies/scenario/flight_output.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <optional>
 #include <numbers>
@@ -9,6 +8,7 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/units.hpp"
+#include "studies/output/g10_number.hpp"
 
 namespace spinfin::studies {
 
@@ -19,16 +19,6 @@ nlohmann::ordered_json finite_or_null(double x) {
 }  // namespace
 
 namespace {
-// One cell as the CSV has always printed it: an ostream at precision 10, i.e. printf's %.10g
-// (C++ [charconv]: to_chars with chars_format::general and a precision is printf's %.*g in the C
-// locale). to_chars into one buffer instead of the ostream's locale-aware num_put: the same
-// bytes at a fraction of the cost (docs/performance.md, `spinfin fly` profile).
-void append_g10(std::string& out, double x) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 10);
-  out.append(buf, r.ptr);
-}
-
 // One row's cells (see the header in trajectory_csv), ending in '\n'.
 void append_trajectory_row(std::string& out, const flight::TrajectoryRow& w) {
   auto cell = [&out](double x) {

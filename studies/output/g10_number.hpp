@@ -1,0 +1,14 @@
+#pragma once
+// append_g10: the bytes printf("%.10g", x) prints (what an ostream at precision 10 printed for
+// trajectory.csv), without printf. Costs ~5x less than std::to_chars with a precision, which
+// formats through Ryu's printf path: trajectory.csv's 400,000 numbers were half of a
+// `spinfin fly` process (docs/performance.md). Exact: rounded from a 64-bit-mantissa product
+// whose error is far below the rounding decision; a value too close to a tie, outside
+// 1e-18..1e27, zero or not finite goes through std::to_chars (printf's %.*g by the standard).
+#include <string>
+
+namespace spinfin::studies {
+
+void append_g10(std::string& out, double x);
+
+}  // namespace spinfin::studies
