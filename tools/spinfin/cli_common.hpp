@@ -55,6 +55,7 @@ void register_study(CLI::App& app);
 void register_merge(CLI::App& app);
 void register_optimize(CLI::App& app);  // cmd_optimize.cpp
 void register_fly(CLI::App& app);
+void register_sample(CLI::App& app);  // cmd_sample.cpp
 void register_fins(CLI::App& app);   // cmd_fins.cpp
 void register_table(CLI::App& app);  // cmd_fins.cpp
 

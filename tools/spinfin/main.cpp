@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   for (Registration reg : {register_shock, register_expansion, register_cone, register_atmosphere,
                            register_report, register_plot, register_crossflow, register_body,
-                           register_study, register_merge, register_optimize, register_fly,
+                           register_study, register_merge, register_optimize, register_fly, register_sample,
                            register_fins, register_table})
     reg(app);
   try {
