@@ -89,6 +89,11 @@ class AeroTable {
   std::uint64_t hash() const { return hash_; }
   const TableGrid& grid() const { return grid_; }
   std::size_t node_count() const { return data_.size() / kComponents; }
+  // Memory held (the nodes and the grid), for caches with a byte cap.
+  std::size_t bytes() const {
+    return sizeof(*this) + data_.capacity() * sizeof(double) +
+           (grid_.mach.capacity() + grid_.alpha.capacity() + grid_.cant.capacity()) * sizeof(double);
+  }
   // Stored node (for tests and export), indices into the grid vectors and roll nodes.
   FinSetLoads node(int mach, int alpha, int cant, int roll) const;
 

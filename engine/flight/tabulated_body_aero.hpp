@@ -26,6 +26,11 @@ class TabulatedBodyAero final : public BodyAero {
 
   BodyCoefficients body(double mach, double alpha_total) const override;
   StaticStability stability(double mach) const override;
+  // Memory held, for caches with a byte cap.
+  std::size_t bytes() const {
+    return sizeof(*this) + (mach_.capacity() + alpha_.capacity()) * sizeof(double) +
+           nodes_.capacity() * sizeof(BodyCoefficients) + slopes_.capacity() * sizeof(StaticStability);
+  }
 
  private:
   std::vector<double> mach_, alpha_;

@@ -68,6 +68,13 @@ struct SampleContext {
   SharedCache& cache;
 };
 
+// The largest |value| a numeric parameter can give its path: a list's largest |number|, a
+// bounded distribution's largest |bound|, a normal's |mean| + 6 std.
+struct ParameterReach {
+  std::string path;
+  double max_abs = 0.0;
+};
+
 class Evaluator {
  public:
   virtual ~Evaluator() = default;
@@ -80,6 +87,10 @@ class Evaluator {
   // that the file's fields become addressable parameter paths; `dir` is where relative names
   // are resolved (the base file's folder). Throws SpecError under /base. Default: nothing.
   virtual void prepare_base(nlohmann::json& /*base*/, const std::filesystem::path& /*dir*/) const {}
+  // Completes the base once the parameters are known (after prepare_base, before values are
+  // checked): `reach` gives, per numeric parameter path, the largest |value| it can take, e.g.
+  // to size a shared table for every sample at once. Default: nothing.
+  virtual void prepare_for_parameters(nlohmann::json& /*base*/, const std::vector<ParameterReach>& /*reach*/) const {}
   // Checks the resolved base document before anything runs (e.g. that `vehicle` is a complete
   // vehicle); throws SpecError with a pointer under /base. It is also called with each
   // parameter value applied alone (spec_values.hpp). The default checks the declared ranges of

@@ -42,6 +42,28 @@ class TrajectoryEvaluator final : public Evaluator {
     }
     base["vehicle"] = std::move(vehicle);
   }
+  // Fin tables are keyed by their grids, and a scenario's cant grid spans its control's cant
+  // limit or, with the control off, its own initial cant: a study over initial.cant_deg would
+  // build one table per sampled cant (issue 13: 337 MB at row 294 of a 400-sample Monte Carlo).
+  // The study's cant range is known before the run, so the base's table grid is set to span it
+  // (aero.cant_max_deg, unless the scenario names one): one table per fin geometry.
+  void prepare_for_parameters(nlohmann::json& base, const std::vector<ParameterReach>& reach) const override {
+    double cant = 0.0;
+    bool varies = false;
+    for (const ParameterReach& r : reach)
+      if (r.path == "initial.cant_deg") cant = std::max(cant, r.max_abs), varies = true;
+    if (!varies || !base.contains("aero") || !base["aero"].is_object() || base["aero"].contains("cant_max_deg")) return;
+    double grid_top = 0.0;  // what the base scenario alone spans (control limit, initial cant, 1 deg)
+    try {
+      const FlightScenario s = parse_flight_scenario(base);
+      if (s.aero_model != "tables") return;
+      grid_top = rad_to_deg(s.tables.fin_grid.cant.back());
+    } catch (const std::exception&) {
+      return;  // validate_base reports what is wrong with the base
+    }
+    base["aero"]["cant_max_deg"] = std::min(45.0, std::max(grid_top, cant));
+  }
+
   void validate_base(const nlohmann::json& base) const override {
     try {
       (void)parse_flight_scenario(base);

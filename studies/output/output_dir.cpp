@@ -89,6 +89,16 @@ std::uint64_t OutputDir::prepare(bool resume) {
   return next;
 }
 
+void OutputDir::note_cache_evictions(const CacheStats& cache) const {
+  nlohmann::ordered_json record = study_record(study_, shard_, total_);
+  record["cache"] = {{"byte_cap", cache.byte_cap}, {"peak_bytes", cache.peak_bytes}, {"builds", cache.builds},
+                     {"evictions", cache.evictions},
+                     {"note", "the shared tables of this run exceeded the cache's byte cap: " + std::to_string(cache.evictions) +
+                                  " were dropped and rebuilt when needed again (same rows, more build time); "
+                                  "a larger --cache-cap-mb avoids it"}};
+  write_file_atomically(dir_ / kStudyFile, record.dump(2) + "\n");
+}
+
 // Index after the last complete row; cuts off a partial last line. Refuses a damaged file.
 std::uint64_t OutputDir::resume_point(const fs::path& csv) {
   const auto [first, end] = shard_.slice(total_);

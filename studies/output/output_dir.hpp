@@ -48,6 +48,9 @@ class OutputDir final : public LineSink {
   void write(std::string_view lines, std::uint64_t rows) override;
   // Rows with a status other than ok already in results.csv when prepare() resumed it.
   std::uint64_t resumed_not_ok() const { return resumed_not_ok_; }
+  // Rewrites study.json with a "cache" note: the run's shared cache went over its byte cap and
+  // dropped tables (rebuilt when needed: the rows are the same, the run slower).
+  void note_cache_evictions(const CacheStats& cache) const;
 
  private:
   std::uint64_t resume_point(const std::filesystem::path& csv);

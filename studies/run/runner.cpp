@@ -106,7 +106,7 @@ RunSummary run_samples(const Study& study, std::uint64_t first, std::uint64_t en
   if (first >= end) return summary;
   const auto t0 = std::chrono::steady_clock::now();
   const Design design(study);
-  SharedCache cache;
+  SharedCache cache(options.cache_byte_cap);
   const int threads = thread_count(options.threads);
   // Cap: enough chunks per thread to balance uneven evaluation times in a small study; within
   // it the sizer aims at chunks of ~2 ms (studies/run/chunk_sizer.hpp).
@@ -147,6 +147,7 @@ RunSummary run_samples(const Study& study, std::uint64_t first, std::uint64_t en
             }));
   });
   summary.evaluated = done;
+  summary.cache = cache.stats();
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return summary;
 }
@@ -188,6 +189,7 @@ RunSummary run_study(const Study& study, const RunOptions& options, ProgressSink
   s.resumed = next - first;
   s.not_ok += out.resumed_not_ok();  // the whole slice's count, as a single run would report
   if (design.nested() && !options.shard.sharded()) write_summary_csv(study, options.out_dir);  // merge does shards'
+  if (s.cache.evictions > 0) out.note_cache_evictions(s.cache);
   progress.finish(end - first, s.not_ok);
   return s;
 }

@@ -23,6 +23,8 @@
 #include "studies/output/shard.hpp"
 #include "studies/spec/spec.hpp"
 
+#include "studies/run/shared_cache.hpp"
+
 namespace spinfin::studies {
 
 struct RunOptions {
@@ -31,6 +33,9 @@ struct RunOptions {
   std::filesystem::path out_dir; // run_study only
   bool resume = false;           // run_study only
   Shard shard;                   // run_study only
+  // Cap of the shared cache of built inputs (tables); least recently used ones are dropped above
+  // it and rebuilt when needed again (shared_cache.hpp). 0: no cap.
+  std::size_t cache_byte_cap = kDefaultCacheByteCap;
 };
 
 struct RunSummary {
@@ -39,6 +44,7 @@ struct RunSummary {
   std::uint64_t evaluated = 0;  // rows evaluated now
   std::uint64_t not_ok = 0;     // rows whose status is not ok (run_study: resumed rows included)
   double seconds = 0.0;
+  CacheStats cache;             // the shared cache at the end of the run
 };
 
 class LineSink {

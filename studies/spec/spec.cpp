@@ -103,6 +103,31 @@ void inline_files(nlohmann::json& j, const fs::path& dir, const std::string& ptr
   }
 }
 
+std::vector<ParameterReach> parameter_reach(const Study& s) {
+  std::vector<ParameterReach> reach;
+  const auto largest = [](const std::vector<nlohmann::json>& values, double& top) {
+    bool numeric = false;
+    for (const auto& v : values)
+      if (v.is_number()) top = std::max(top, std::abs(v.get<double>())), numeric = true;
+    return numeric;
+  };
+  for (const Parameter* p : s.sample_parameters()) {
+    double top = 0.0;
+    bool numeric = false;
+    if (!p->distribution) {
+      numeric = largest(p->values, top);
+    } else if (p->distribution->type == DistributionType::choice) {
+      numeric = largest(p->distribution->choices, top);
+    } else {
+      const Distribution& d = *p->distribution;
+      numeric = true;
+      top = d.type == DistributionType::normal ? std::abs(d.mean) + 6.0 * d.std : std::max(std::abs(d.min), std::abs(d.max));
+    }
+    if (numeric) reach.push_back({p->path.text, top});
+  }
+  return reach;
+}
+
 void check_columns(const Study& s) {
   std::set<std::string> seen = {"sample", "status", "message"};
   if (s.inner) seen.insert({"outer_sample", "inner_sample"});
@@ -197,6 +222,7 @@ Study parse_study(const nlohmann::json& doc, const ParseOptions& options) {
   for (std::size_t i = 0; i < params.size(); ++i)
     s.parameters.push_back(parse_parameter(params[i], pointer_join("/parameters", i), ctx));
   s.inner = parse_inner(doc, ctx);
+  if (s.evaluator) s.evaluator->prepare_for_parameters(s.base, parameter_reach(s));
 
   if (strict) {  // every required input is given by the base or a parameter
     for (const auto& in : inputs) {

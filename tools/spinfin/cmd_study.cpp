@@ -24,6 +24,7 @@ struct StudyOptions {
   bool resume = false;
   std::string shard = "0/1";
   bool quiet = false;
+  double cache_cap_mb = static_cast<double>(studies::kDefaultCacheByteCap >> 20);
 };
 
 struct MergeOptions {
@@ -44,6 +45,10 @@ void register_study(CLI::App& app) {
   cmd->add_flag("--resume", o->resume, "continue the study already in --out (refused if the study changed)");
   cmd->add_option("--shard", o->shard, "run only shard i of N (0-based, contiguous blocks), e.g. 3/64; join with `spinfin merge`");
   add_quiet(cmd, o->quiet);
+  cmd->add_option("--cache-cap-mb", o->cache_cap_mb,
+                  "memory cap of the tables shared by the samples, MiB (default 512; 0 = no cap): above it the least "
+                  "recently used are dropped and rebuilt when needed, with a note in study.json")
+      ->check(number_in(0, 1e9, false, false, "MiB"));
   cmd->callback([o] {
     // Everything is validated before the output folder is looked at or anything runs.
     const studies::Study study = studies::load_study(o->study_file);
@@ -52,6 +57,7 @@ void register_study(CLI::App& app) {
     run.resume = o->resume;
     run.shard = studies::Shard::parse(o->shard);
     run.out_dir = o->out_dir;
+    run.cache_byte_cap = static_cast<std::size_t>(o->cache_cap_mb * 1048576.0);
     auto progress = studies::make_stderr_progress(o->quiet);
     const studies::RunSummary s = studies::run_study(study, run, *progress);
     if (!o->quiet) {
