@@ -9,6 +9,11 @@
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/units.hpp"
 #include "studies/output/g10_number.hpp"
+#include "spinfin/version.hpp"
+#include "studies/output/output_error.hpp"
+#include "studies/output/output_lock.hpp"
+#include "studies/spec/hash.hpp"
+#include "studies/spec/json_file.hpp"
 
 namespace spinfin::studies {
 
@@ -147,7 +152,26 @@ nlohmann::ordered_json flight_summary_json(const flight::FlightResult& r) {
 nlohmann::ordered_json flight_summary_json(const flight::FlightResult& r, const FlightScenario& s) {
   nlohmann::ordered_json j = flight_summary_json(r);
   j["damping"] = damping_summary_json(s, r);
+  j["scenario_hash"] = hash_text(s.hash);
+  j["spinfin_version"] = kVersion;
   return j;
+}
+
+void require_flight_folder(const std::filesystem::path& dir, const FlightScenario& s) {
+  if (holds_no_results(dir)) return;
+  const std::string d = dir.string();
+  if (!std::filesystem::is_directory(dir)) throw OutputDirError("--out " + d + " exists and is not a folder");
+  std::string old;
+  try {
+    old = read_json_file(dir / "summary.json", "").value("scenario_hash", "");
+  } catch (const std::exception&) {
+    throw OutputDirError("--out " + d + " is not empty and holds no spinfin flight (no readable summary.json); choose "
+                         "another --out folder, or pass --force to write into it");
+  }
+  if (old != hash_text(s.hash))
+    throw OutputDirError("--out " + d + " holds the flight of another scenario (" + (old.empty() ? "unrecorded" : old) +
+                         ", this scenario is " + hash_text(s.hash) + "); choose another --out folder, or pass --force "
+                         "to overwrite it");
 }
 
 void write_flight_outputs(const std::filesystem::path& dir, const flight::FlightResult& r, const FlightScenario& s) {

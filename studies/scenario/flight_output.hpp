@@ -25,6 +25,10 @@ nlohmann::ordered_json damping_summary_json(const FlightScenario& s, const fligh
 nlohmann::ordered_json flight_summary_json(const flight::FlightResult& r, const FlightScenario& s);
 // DIR/trajectory.csv and DIR/summary.json, replaced together (engine/core/atomic_file.hpp): a
 // write error (full disk) throws WriteError and leaves both files of an earlier run as they were.
+// Throws OutputDirError (exit 2) unless `dir` is missing, empty (lock and temporary files aside)
+// or holds the flight of this same scenario (summary.json's scenario_hash): `fly` does not mix a
+// new flight into another scenario's folder unless told to (--force).
+void require_flight_folder(const std::filesystem::path& dir, const FlightScenario& s);
 void write_flight_outputs(const std::filesystem::path& dir, const flight::FlightResult& r, const FlightScenario& s);
 
 }  // namespace spinfin::studies

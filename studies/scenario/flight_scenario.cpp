@@ -5,6 +5,7 @@
 #include "engine/core/units.hpp"
 #include "engine/flight/trajectory.hpp"
 #include "studies/scenario/scenario_readers.hpp"
+#include "studies/spec/hash.hpp"
 #include "studies/spec/json_file.hpp"
 #include "studies/spec/limits.hpp"
 
@@ -175,6 +176,7 @@ FlightScenario parse_flight_scenario(const json& j, const std::string& base_dir)
   }
   const double trim = tables ? s.tables.trim.trim_alpha : s.aero.trim.trim_alpha;
   if (s.config.resonance.reference_alpha == 0.0) s.config.resonance.reference_alpha = std::abs(trim);
+  s.hash = fnv1a64(s.vehicle ? s.vehicle->canonical : std::string(), json_hash(j));
   return s;
 }
 

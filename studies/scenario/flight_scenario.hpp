@@ -42,6 +42,10 @@ struct FlightScenario {
   std::optional<double> mach_min, mach_max;  // tables: Mach range of the grids (default below)
   int mach_nodes = 6;
   AtmosphereChoice atmosphere;
+  // FNV-1a 64 of the scenario document and, with a vehicle, its canonical description (a changed
+  // vehicle file is another scenario): summary.json's scenario_hash, what `fly` compares an
+  // output folder against.
+  std::uint64_t hash = 0;
 };
 
 // base_dir: directory that relative vehicle paths are resolved against (the scenario's).

@@ -19,8 +19,11 @@ std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-CliResult run_shell(const std::string& prefix, const std::string& args) {
-  return run_command(prefix + std::string(SPINFIN_EXE) + " " + args);
+// Table files of the commands under test go to a cache of the tests', never the user's
+// ~/.cache/spinfin; `env` (assignments) comes after, so a test may set its own.
+CliResult run_shell(const std::string& prefix, const std::string& args, const std::string& env = "") {
+  const auto cache = std::filesystem::temp_directory_path() / "spinfin-test-cache";
+  return run_command(prefix + "env XDG_CACHE_HOME=" + cache.string() + " " + env + " " + std::string(SPINFIN_EXE) + " " + args);
 }
 }  // namespace
 
@@ -39,6 +42,8 @@ CliResult run_command(const std::string& command) {
 }
 
 CliResult run_cli(const std::string& args) { return run_shell("", args); }
+
+CliResult run_cli_with_env(const std::string& env, const std::string& args) { return run_shell("", args, env); }
 
 CliResult run_cli_with_file_limit(const std::string& args, int max_file_kib) {
   // dash (Debian's /bin/sh) counts ulimit -f in 512-byte blocks.

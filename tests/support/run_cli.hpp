@@ -12,6 +12,8 @@ struct CliResult {
 
 // `args` is appended to the executable path and passed to /bin/sh, so quote as in a shell.
 CliResult run_cli(const std::string& args);
+// The same with environment assignments (`NAME=value ...`, as for env(1)).
+CliResult run_cli_with_env(const std::string& env, const std::string& args);
 
 // The same with every file the command writes capped at about `max_file_kib` KiB (RLIMIT_FSIZE
 // through the shell's ulimit, SIGXFSZ ignored): a write past it fails with EFBIG, as a write to

@@ -4,10 +4,12 @@
 // studies/output/output_lock.hpp) exits 2 before anything is computed. Both files are replaced
 // together or not at all: a full disk exits 1 and leaves an earlier run's files intact.
 // Table aerodynamics ("aero": {"model": "tables"}): the fin table is cached in --cache-dir
-// (default results/cache; reused while its inputs hash matches). Progress on stderr: a line
+// (default $XDG_CACHE_HOME/spinfin or ~/.cache/spinfin; reused while its inputs hash matches).
+// A non-empty --out holding another scenario's flight (or no flight) is refused unless --force. Progress on stderr: a line
 // when tables are built and every 2 s of wall time during the trajectory.
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -25,11 +27,19 @@ namespace {
 struct FlyOptions {
   std::string scenario;
   std::string out_dir;
-  std::string cache_dir = "results/cache";
+  std::string cache_dir;  // empty: default_cache_dir()
   bool no_cache = false;
+  bool force = false;
   int threads = 0;
 };
 using Clock = std::chrono::steady_clock;
+// The user's cache, not a folder of whatever directory fly runs in: $XDG_CACHE_HOME/spinfin, else
+// ~/.cache/spinfin (XDG Base Directory Specification); neither set: in memory only.
+std::string default_cache_dir() {
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x != nullptr && *x != '\0') return (std::filesystem::path(x) / "spinfin").string();
+  if (const char* h = std::getenv("HOME"); h != nullptr && *h != '\0') return (std::filesystem::path(h) / ".cache" / "spinfin").string();
+  return "";
+}
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -41,8 +51,9 @@ void register_fly(CLI::App& app) {
   cmd->add_option("scenario", o->scenario, "scenario JSON file")->required();
   cmd->add_option("--out", o->out_dir, "output directory (created if missing)")->required();
   cmd->add_option("--cache-dir", o->cache_dir,
-                  "fin aerodynamic table cache for table aerodynamics (default results/cache)");
+                  "fin aerodynamic table cache for table aerodynamics (default $XDG_CACHE_HOME/spinfin, else ~/.cache/spinfin)");
   cmd->add_flag("--no-cache", o->no_cache, "build the fin table in memory only");
+  cmd->add_flag("--force", o->force, "overwrite an --out folder that holds another scenario's flight (or other files)");
   cmd->add_option("--threads", o->threads,
                   "threads for building the aerodynamic tables (default 0 = all cores; the "
                   "trajectory itself runs on one thread)")
@@ -52,9 +63,10 @@ void register_fly(CLI::App& app) {
     // The output folder before the flight, so a bad or busy --out costs nothing; held to the end.
     const std::filesystem::path dir(o->out_dir);
     const studies::OutputLock lock = studies::OutputLock::folder(dir);
+    if (!o->force) studies::require_flight_folder(dir, s);
     const auto atmosphere = studies::make_atmosphere(s.atmosphere);
     const auto t0 = Clock::now();
-    const auto aero = studies::make_aero(s, o->no_cache ? "" : o->cache_dir, o->threads);
+    const auto aero = studies::make_aero(s, o->no_cache ? "" : (o->cache_dir.empty() ? default_cache_dir() : o->cache_dir), o->threads);
     if (const auto* t = dynamic_cast<const vehicle::TableAero*>(aero.get())) {
       const vehicle::FinTableFile& file = t->fin_table_file();
       std::fprintf(stderr, "spinfin fly: tables ready in %.2f s (fin table %s%s)\n", seconds_since(t0),
