@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(SPINFIN_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
-option(SPINFIN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(SPINFIN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer (+ float-cast-overflow)" OFF)
 option(SPINFIN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SPINFIN_BUILD_BENCH "Build the spinfin_bench Google Benchmark executable" ON)
 
@@ -28,8 +28,12 @@ if(SPINFIN_WERROR)
   target_compile_options(spinfin_options INTERFACE -Werror)
 endif()
 if(SPINFIN_SANITIZE)
-  target_compile_options(spinfin_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  target_link_options(spinfin_options INTERFACE -fsanitize=address,undefined)
+  # float-cast-overflow (a double too large for the integer it is cast to) is not part of GCC's
+  # `undefined` group; it is what a grid count like 2:1e6:1e-6 used to hit.
+  set(SPINFIN_SANITIZERS address,undefined,float-cast-overflow)
+  target_compile_options(spinfin_options INTERFACE -fsanitize=${SPINFIN_SANITIZERS} -fno-omit-frame-pointer
+                         -fno-sanitize-recover=all)
+  target_link_options(spinfin_options INTERFACE -fsanitize=${SPINFIN_SANITIZERS})
 endif()
 target_include_directories(spinfin_options INTERFACE ${PROJECT_SOURCE_DIR})
 
