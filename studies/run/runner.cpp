@@ -34,6 +34,14 @@ struct Chunk {
 
 }  // namespace
 
+std::optional<std::string> non_finite_output_under_ok(const Evaluator& evaluator, const Row& row) {
+  if (row.status != Status::ok) return std::nullopt;
+  const std::vector<OutputColumn> columns = evaluator.outputs();
+  for (std::size_t k = 0; k < columns.size() && k < row.values.size(); ++k)
+    if (!std::isfinite(row.values[k]) && !columns[k].optional) return columns[k].name;
+  return std::nullopt;
+}
+
 Row evaluate_safely(const Evaluator& evaluator, const nlohmann::json& sample, SampleContext& ctx,
                     std::size_t output_count) {
   const auto failed = [&](std::string message) {
@@ -48,12 +56,8 @@ Row evaluate_safely(const Evaluator& evaluator, const nlohmann::json& sample, Sa
     if (r.values.size() != output_count)
       return failed("evaluator returned " + std::to_string(r.values.size()) + " values, expected " +
                     std::to_string(output_count));
-    if (r.status == Status::ok) {
-      const std::vector<OutputColumn> columns = evaluator.outputs();
-      for (std::size_t k = 0; k < output_count; ++k)
-        if (!std::isfinite(r.values[k]) && !columns[k].optional)
-          return failed("non-finite value of output '" + columns[k].name + "' with status ok");
-    }
+    if (const auto name = non_finite_output_under_ok(evaluator, r))
+      return failed("non-finite value of output '" + *name + "' with status ok");
     return r;
   } catch (const std::exception& e) {
     return failed(e.what());

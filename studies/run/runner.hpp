@@ -13,6 +13,8 @@
 // captured in its row and never stops the study.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -53,6 +55,10 @@ class LineSink {
   // Complete CSV lines of `rows` consecutive samples, in index order.
   virtual void write(std::string_view lines, std::uint64_t rows) = 0;
 };
+
+// The first output of `row` that must have a value but is not finite while the row's status is
+// ok (a non-finite number posing as trusted), or none.
+std::optional<std::string> non_finite_output_under_ok(const Evaluator& evaluator, const Row& row);
 
 // Evaluates one sample document safely: exceptions become status error with their message, a
 // wrong number of values or a non-finite value with status ok becomes an error too.

@@ -145,7 +145,6 @@ void fuzz_readers(const CampaignOptions& o, Tally& t) {
       std::cerr << (r.verdict == Verdict::accepted ? "accepted " : "rejected ") << what << ": " << r.detail.substr(0, 200) << "\n";
     }
   }
-  fs::remove(seeds.front().copy.parent_path() / "fuzz-input.json");
 }
 
 void fuzz_commands(const CampaignOptions& o, Tally& t) {

@@ -1,11 +1,11 @@
 #include "tools/fuzz/readers.hpp"
 
-#include <cmath>
 #include <stdexcept>
 
 #include "studies/design/design.hpp"
 #include "studies/kinds/evaluator.hpp"
 #include "studies/optimize/optimization_spec.hpp"
+#include "studies/run/runner.hpp"
 #include "studies/scenario/flight_scenario.hpp"
 #include "studies/scenario/vehicle_json.hpp"
 #include "studies/spec/spec.hpp"
@@ -17,13 +17,11 @@ namespace {
 // The kinds whose one evaluation takes milliseconds: their first sample is evaluated too.
 bool quick_kind(const std::string& kind) { return kind == "cone" || kind == "shock" || kind == "crossflow"; }
 
-// A row with status ok holds a finite number in every output that must have one.
+// A row with status ok holds a finite number in every output that must have one (the runner's
+// own check; here a breach is a failure, not an input error).
 void require_finite_under_ok(const studies::Evaluator& e, const studies::Row& row) {
-  if (row.status != Status::ok) return;
-  const auto outputs = e.outputs();
-  for (std::size_t k = 0; k < outputs.size() && k < row.values.size(); ++k)
-    if (!outputs[k].optional && !std::isfinite(row.values[k]))
-      throw std::logic_error("non-finite " + outputs[k].name + " under status ok");  // not an input error: a failure
+  if (const auto name = studies::non_finite_output_under_ok(e, row))
+    throw std::logic_error("non-finite " + *name + " under status ok");
 }
 
 void read_study(const std::filesystem::path& file) {
