@@ -198,13 +198,17 @@ RollStencil<4> catmull_rom_roll(double roll, std::size_t nr) {
 
 }  // namespace
 
-// Multilinear in Mach, alpha and cant (8 corners) times the roll stencil; the status is the
-// worst node that carries weight.
-template <int N>
-FinSetLoads AeroTable::interpolate(double mach, double alpha, double cant, RollStencil<N> roll) const {
+// The 8 corners of the (Mach, alpha, cant) cell around a point: offsets of their roll-0 nodes
+// and multilinear weights (a one-node axis has stride 0 to its weightless second corner, so no
+// index leaves the table).
+struct AeroTable::Corners {
+  std::size_t offset[8];
+  double weight[8];
+};
+
+AeroTable::Corners AeroTable::corners(double mach, double alpha, double cant) const {
   const Cell cm = cell(grid_.mach, mach), ca = cell(grid_.alpha, alpha), cc = cell(grid_.cant, cant);
-  // Strides of the [mach][alpha][cant][roll][component] layout; a one-node axis has stride 0
-  // to its (weightless) second corner so no index leaves the table.
+  // Strides of the [mach][alpha][cant][roll][component] layout.
   const std::size_t nr = static_cast<std::size_t>(grid_.roll_count);
   const std::size_t sc = nr * kComponents, sa = grid_.cant.size() * sc, sm = grid_.alpha.size() * sa;
   const std::size_t dm = grid_.mach.size() > 1 ? sm : 0, da = grid_.alpha.size() > 1 ? sa : 0,
@@ -212,28 +216,74 @@ FinSetLoads AeroTable::interpolate(double mach, double alpha, double cant, RollS
   const std::size_t base = static_cast<std::size_t>(cm.i) * sm + static_cast<std::size_t>(ca.i) * sa +
                            static_cast<std::size_t>(cc.i) * sc;
   const double wm[2] = {1.0 - cm.w, cm.w}, wa[2] = {1.0 - ca.w, ca.w}, wc[2] = {1.0 - cc.w, cc.w};
-  double acc[kComponents] = {};
-  double worst = 0.0;
-  const double* d = data_.data();
+  Corners k;
   for (int a = 0; a < 2; ++a)
     for (int b = 0; b < 2; ++b)
       for (int c = 0; c < 2; ++c) {
-        const double w3 = wm[a] * wa[b] * wc[c];
-        if (w3 == 0.0) continue;
-        const std::size_t o = base + (a ? dm : 0) + (b ? da : 0) + (c ? dc : 0);
-        for (int r = 0; r < N; ++r) {
-          const double* p = d + o + roll.offset[r];
-          const double w = w3 * roll.weight[r];
-          for (int q = 0; q < kComponents - 1; ++q) acc[q] += w * p[q];
-          if (w != 0.0) worst = std::max(worst, p[kComponents - 1]);
-        }
+        const int i = 4 * a + 2 * b + c;
+        k.weight[i] = wm[a] * wa[b] * wc[c];
+        k.offset[i] = base + (a ? dm : 0) + (b ? da : 0) + (c ? dc : 0);
       }
+  return k;
+}
+
+// Multilinear in Mach, alpha and cant (8 corners) times the roll stencil; the status is the
+// worst node that carries weight.
+template <int N>
+FinSetLoads AeroTable::interpolate(double mach, double alpha, double cant, RollStencil<N> roll) const {
+  const Corners k = corners(mach, alpha, cant);
+  double acc[kComponents] = {};
+  double worst = 0.0;
+  const double* d = data_.data();
+  for (int i = 0; i < 8; ++i) {
+    const double w3 = k.weight[i];
+    if (w3 == 0.0) continue;
+    for (int r = 0; r < N; ++r) {
+      const double* p = d + k.offset[i] + roll.offset[r];
+      const double w = w3 * roll.weight[r];
+      for (int q = 0; q < kComponents - 1; ++q) acc[q] += w * p[q];
+      if (w != 0.0) worst = std::max(worst, p[kComponents - 1]);
+    }
+  }
   acc[kComponents - 1] = worst;
   return unpack(acc);
 }
 
 FinSetLoads AeroTable::lookup(double mach, double alpha, double roll, double cant) const {
   return interpolate(mach, alpha, cant, linear_roll(roll, static_cast<std::size_t>(grid_.roll_count)));
+}
+
+AeroTableRollSlice AeroTable::roll_slice(double mach, double alpha, double cant) const {
+  // A corner's roll nodes are contiguous ([roll][component]): one weighted pass per corner.
+  const std::size_t n = static_cast<std::size_t>(grid_.roll_count) * kComponents;
+  const Corners k = corners(mach, alpha, cant);
+  AeroTableRollSlice slice;
+  slice.nodes_.assign(n, 0.0);
+  double* acc = slice.nodes_.data();
+  std::vector<double> worst(static_cast<std::size_t>(grid_.roll_count), 0.0);
+  for (int i = 0; i < 8; ++i) {
+    const double w3 = k.weight[i];
+    if (w3 == 0.0) continue;
+    const double* p = data_.data() + k.offset[i];
+    for (std::size_t j = 0; j < n; ++j) acc[j] += w3 * p[j];
+    for (std::size_t r = 0; r < worst.size(); ++r) worst[r] = std::max(worst[r], p[r * kComponents + kComponents - 1]);
+  }
+  for (std::size_t r = 0; r < worst.size(); ++r) acc[r * kComponents + kComponents - 1] = worst[r];
+  return slice;
+}
+
+FinSetLoads AeroTableRollSlice::at(double roll) const {
+  constexpr std::size_t kC = AeroTable::kComponents;
+  const RollStencil<2> s = linear_roll(roll, nodes_.size() / kC);
+  double acc[kC];
+  const double* p0 = &nodes_[s.offset[0]];
+  const double* p1 = &nodes_[s.offset[1]];
+  for (std::size_t q = 0; q + 1 < kC; ++q) acc[q] = s.weight[0] * p0[q] + s.weight[1] * p1[q];
+  double worst = 0.0;
+  if (s.weight[0] != 0.0) worst = p0[kC - 1];
+  if (s.weight[1] != 0.0) worst = std::max(worst, p1[kC - 1]);
+  acc[kC - 1] = worst;
+  return unpack(acc);
 }
 
 FinSetLoads AeroTable::lookup_smooth_roll(double mach, double alpha, double roll, double cant) const {

@@ -64,6 +64,20 @@ struct TableInputs {
 template <int N>
 struct RollStencil;  // roll nodes and weights of one lookup (aero_table.cpp)
 
+// The table at one (Mach, alpha, cant), interpolated there once at every roll node: a sweep
+// over roll at a fixed flight condition (the roll balance turns the body through 36
+// orientations at each of its evaluations) then costs one two-node roll interpolation per roll
+// instead of a 16-node lookup. at() equals AeroTable::lookup up to rounding: the same weights,
+// summed in another order, and the same status (the worst node that carries weight).
+class AeroTableRollSlice {
+ public:
+  FinSetLoads at(double roll) const;
+
+ private:
+  friend class AeroTable;
+  std::vector<double> nodes_;  // [roll node][component], the status rank last
+};
+
 class AeroTable {
  public:
   static constexpr int kComponents = 14;  // 13 coefficients + status rank (as a double)
@@ -93,6 +107,8 @@ class AeroTable {
   // continuous first derivative in roll, the variable a spinning vehicle sweeps fastest, for
   // integrators that dislike kinks. About twice the cost of lookup() (32 nodes).
   FinSetLoads lookup_smooth_roll(double mach, double alpha, double roll, double cant) const;
+  // lookup() for many rolls at one (Mach, alpha, cant): AeroTableRollSlice::at(roll).
+  AeroTableRollSlice roll_slice(double mach, double alpha, double cant) const;
 
   std::uint64_t hash() const { return hash_; }
   const TableGrid& grid() const { return grid_; }
@@ -107,6 +123,8 @@ class AeroTable {
 
  private:
   std::size_t offset(int im, int ia, int ic, int ir) const;
+  struct Corners;
+  Corners corners(double mach, double alpha, double cant) const;
   template <int N>
   FinSetLoads interpolate(double mach, double alpha, double cant, RollStencil<N> roll) const;
   TableGrid grid_;

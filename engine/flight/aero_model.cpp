@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/core/units.hpp"
+
 namespace spinfin::flight {
 
 IncidencePlaneAxes incidence_plane_axes(double phi) {
@@ -16,6 +18,19 @@ void add_incidence_plane_to_body(const IncidencePlaneCoefficients& ip, const Inc
   const Eigen::Vector3d& y_ip = axes.y_ip;
   body.force += Eigen::Vector3d(-ip.axial, 0.0, 0.0) + ip.side * y_ip - ip.normal * z_ip;
   body.moment += Eigen::Vector3d(ip.roll, 0.0, 0.0) + ip.pitching * y_ip + ip.yawing * z_ip;
+}
+
+FlightCondition turned_condition(const FlightCondition& c, double angle) {
+  FlightCondition t = c;
+  const double co = std::cos(angle), si = std::sin(angle);
+  const Eigen::Vector3d& w = c.body_rates;
+  t.body_rates = {w.x(), co * w.y() + si * w.z(), -si * w.y() + co * w.z()};  // Rx(angle)^T w
+  if (c.alpha_total > 0.0 && c.alpha_total < kPi) t.roll_orientation = std::remainder(c.roll_orientation + angle, 2.0 * kPi);
+  return t;
+}
+
+void AeroModel::turned_coefficients(std::span<const FlightCondition> turned, std::span<AeroCoefficients> out) const {
+  for (std::size_t k = 0; k < turned.size(); ++k) out[k] = coefficients(turned[k]);
 }
 
 StaticStability AeroModel::stability(double mach, double alpha_total) const {

@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <optional>
+#include <span>
 
 #include "engine/core/status.hpp"
 
@@ -58,11 +59,24 @@ struct StaticStability {
   double pitching_slope = 0.0;  // Cm_alpha about the aerodynamic reference point, per rad
 };
 
+// The condition of the body turned about its own axis by `angle` with the air-relative velocity
+// and the inertial angular velocity kept: roll orientation phi + angle (0 without cross-flow,
+// alpha 0 or pi, as incidence() gives), body rates Rx(angle)^T (p, q, r). The roll balance at
+// the critical spin turns each state through 36 such angles (engine/flight/roll_balance.hpp).
+FlightCondition turned_condition(const FlightCondition& c, double angle);
+
 // Pure-virtual, const and thread-safe: one model may be shared by many trajectories at once.
 class AeroModel {
  public:
   virtual ~AeroModel() = default;
   virtual AeroCoefficients coefficients(const FlightCondition& c) const = 0;
+  // out[k] = coefficients(turned[k]) for conditions that differ only in roll orientation and
+  // body rates: one flight condition with the body turned about its axis through several
+  // angles (turned_condition; the roll balance's sweep). The default calls coefficients() for
+  // each; a model whose parts do not all turn with the body (the body of revolution's
+  // incidence-plane loads, a body-fixed trim moment) may evaluate those once, equal up to
+  // rounding.
+  virtual void turned_coefficients(std::span<const FlightCondition> turned, std::span<AeroCoefficients> out) const;
   // Default: central differences of the incidence-plane CN and Cm of coefficients() at phi = 0
   // with zero rates and cant (step 1e-4 rad). Models with analytic slopes override it.
   virtual StaticStability stability(double mach, double alpha_total) const;

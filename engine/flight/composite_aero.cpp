@@ -1,14 +1,45 @@
 #include "engine/flight/composite_aero.hpp"
 
 #include <cmath>
+#include <vector>
 
 #include "engine/core/units.hpp"
 
 namespace spinfin::flight {
 
 AeroCoefficients CompositeAero::coefficients(const FlightCondition& c) const {
-  AeroCoefficients out;
   const BodyCoefficients b = body_.body(c.mach, c.alpha_total);
+  if (fins_ == nullptr) return assemble(c, b, nullptr, trim_moment(c.mach));
+  const FinCoefficients f = fins_->fins(c.mach, c.alpha_total, c.roll_orientation, c.cant);
+  return assemble(c, b, &f, trim_moment(c.mach));
+}
+
+void CompositeAero::turned_coefficients(std::span<const FlightCondition> turned,
+                                        std::span<AeroCoefficients> out) const {
+  if (turned.empty()) return;
+  // Mach, alpha and cant are those of every turn: the body's incidence-plane loads and the
+  // trim moment do not change, and the fins are asked once for all the turned rolls.
+  const FlightCondition& c = turned.front();
+  const BodyCoefficients b = body_.body(c.mach, c.alpha_total);
+  const double cm0 = trim_moment(c.mach);
+  if (fins_ == nullptr) {
+    for (std::size_t k = 0; k < turned.size(); ++k) out[k] = assemble(turned[k], b, nullptr, cm0);
+    return;
+  }
+  std::vector<double> phis(turned.size());
+  for (std::size_t k = 0; k < turned.size(); ++k) phis[k] = turned[k].roll_orientation;
+  std::vector<FinCoefficients> f(turned.size());
+  fins_->fins_over_roll(c.mach, c.alpha_total, phis, c.cant, f);
+  for (std::size_t k = 0; k < turned.size(); ++k) out[k] = assemble(turned[k], b, &f[k], cm0);
+}
+
+double CompositeAero::trim_moment(double mach) const {
+  return trim_.trim_alpha != 0.0 ? -body_.stability(mach).pitching_slope * trim_.trim_alpha : 0.0;
+}
+
+AeroCoefficients CompositeAero::assemble(const FlightCondition& c, const BodyCoefficients& b,
+                                         const FinCoefficients* f, double cm0) const {
+  AeroCoefficients out;
   IncidencePlaneCoefficients ip;
   ip.axial = b.axial;
   ip.normal = b.normal;
@@ -18,25 +49,24 @@ AeroCoefficients CompositeAero::coefficients(const FlightCondition& c) const {
   out.status = b.status;
 
   double fin_roll_damping = 0.0, fin_pitch_damping = 0.0;
-  if (fins_ != nullptr) {
-    const FinCoefficients f = fins_->fins(c.mach, c.alpha_total, c.roll_orientation, c.cant);
+  if (f != nullptr) {
     // The fins' roll-rate loads (per rad of the body roll rate's p_hat: the Magnus force and
     // moment out of the incidence plane, a normal force and pitching moment in it) join their
     // static loads: one rotation to body axes for all, applied whatever the damping overrides.
-    IncidencePlaneCoefficients fin_ip = f.ip;
+    IncidencePlaneCoefficients fin_ip = f->ip;
     if (c.speed_m_s > 0.0) {
       const double p_hat = c.body_rates.x() * c.reference_length_m / (2.0 * c.speed_m_s);
-      fin_ip.side += f.magnus_side * p_hat;
-      fin_ip.yawing += f.magnus_yawing * p_hat;
-      fin_ip.normal += f.rate_normal * p_hat;
-      fin_ip.pitching += f.rate_pitching * p_hat;
+      fin_ip.side += f->magnus_side * p_hat;
+      fin_ip.yawing += f->magnus_yawing * p_hat;
+      fin_ip.normal += f->rate_normal * p_hat;
+      fin_ip.pitching += f->rate_pitching * p_hat;
     }
     add_incidence_plane_to_body(fin_ip, axes, out);
-    out.fin_roll = f.ip.roll;
-    out.max_fin_normal = f.max_fin_normal;
-    fin_roll_damping = f.roll_damping;
-    fin_pitch_damping = f.pitch_damping;
-    out.status = worse_status(out.status, f.status);  // the more severe (body's on a tie)
+    out.fin_roll = f->ip.roll;
+    out.max_fin_normal = f->max_fin_normal;
+    fin_roll_damping = f->roll_damping;
+    fin_pitch_damping = f->pitch_damping;
+    out.status = worse_status(out.status, f->status);  // the more severe (body's on a tie)
   }
 
   // Damping: rates made non-dimensional with d / (2V). Pitch damping acts on both transverse
@@ -54,11 +84,15 @@ AeroCoefficients CompositeAero::coefficients(const FlightCondition& c) const {
 
   // Body-fixed trim moment, sized so that alone it trims the non-spinning body at trim_alpha.
   if (trim_.trim_alpha != 0.0) {
-    const double cm0 = -body_.stability(c.mach).pitching_slope * trim_.trim_alpha;
     out.moment.y() += cm0 * trim_cos_;
     out.moment.z() += cm0 * trim_sin_;
   }
   return out;
+}
+
+void FinAero::fins_over_roll(double mach, double alpha_total, std::span<const double> phis, double cant,
+                             std::span<FinCoefficients> out) const {
+  for (std::size_t k = 0; k < phis.size(); ++k) out[k] = fins(mach, alpha_total, phis[k], cant);
 }
 
 StaticStability fin_static_slopes(const FinAero& fins, double mach) {

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "engine/flight/aero_model.hpp"
@@ -76,6 +77,10 @@ class FinAero {
  public:
   virtual ~FinAero() = default;
   virtual FinCoefficients fins(double mach, double alpha_total, double phi, double cant) const = 0;
+  // out[k] = fins(mach, alpha_total, phis[k], cant) up to rounding (a table interpolates its
+  // Mach, alpha and cant once for all rolls); the default calls fins() for each.
+  virtual void fins_over_roll(double mach, double alpha_total, std::span<const double> phis, double cant,
+                              std::span<FinCoefficients> out) const;
   // The fin set's share of the small-angle slopes CN_alpha, Cm_alpha at this Mach
   // (fin_static_slopes below); a model may answer from a precomputation.
   virtual StaticStability static_slopes(double mach) const;
@@ -115,6 +120,10 @@ class CompositeAero final : public AeroModel {
       : body_(body), fins_(fins), damping_(damping), trim_(trim),
         trim_cos_(std::cos(trim.trim_plane_roll)), trim_sin_(std::sin(trim.trim_plane_roll)) {}
   AeroCoefficients coefficients(const FlightCondition& c) const override;
+  // The body's incidence-plane loads and the trim moment once, the fins over the turned rolls
+  // (FinAero::fins_over_roll).
+  void turned_coefficients(std::span<const FlightCondition> turned,
+                           std::span<AeroCoefficients> out) const override;
   // Small-angle CN_alpha, Cm_alpha of body + fin set (fins: roll-averaged secant over 1 deg at
   // zero cant). The trim-asymmetry moment stays sized with the body's slope alone.
   StaticStability stability(double mach, double alpha_total) const override;
@@ -125,6 +134,13 @@ class CompositeAero final : public AeroModel {
   DampingDerivatives damping_;
   TrimAsymmetry trim_;
   double trim_cos_, trim_sin_;  // of trim_.trim_plane_roll: constant, not recomputed per call
+
+  // The trim asymmetry's Cm0 at this Mach (0 without a trim angle).
+  double trim_moment(double mach) const;
+  // coefficients() from its parts' answers at condition c: the body's b, the fins' f (null
+  // without fins), the trim moment cm0.
+  AeroCoefficients assemble(const FlightCondition& c, const BodyCoefficients& b, const FinCoefficients* f,
+                            double cm0) const;
 };
 
 // CA constant, CN = CN_alpha sin(alpha), Cm = Cm_alpha sin(alpha): linear in the cross-flow.
@@ -170,6 +186,10 @@ class LinearAero final : public AeroModel {
   LinearAero& operator=(const LinearAero&) = delete;
   AeroCoefficients coefficients(const FlightCondition& c) const override {
     return composite_.coefficients(c);
+  }
+  void turned_coefficients(std::span<const FlightCondition> turned,
+                           std::span<AeroCoefficients> out) const override {
+    composite_.turned_coefficients(turned, out);
   }
   StaticStability stability(double mach, double alpha_total) const override {
     return composite_.stability(mach, alpha_total);

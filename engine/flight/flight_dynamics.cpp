@@ -1,6 +1,7 @@
 #include "engine/flight/flight_dynamics.hpp"
 
 #include <cmath>
+#include <vector>
 
 #include "engine/core/units.hpp"
 
@@ -87,26 +88,36 @@ Snapshot FlightDynamics::snapshot(const State& x) const {
 }
 
 void FlightDynamics::add_aerodynamics(Snapshot& s) const {
-  const FlightCondition& c = s.condition;
-  if (c.dynamic_pressure_Pa > 0.0) {
-    s.coefficients = aero_.coefficients(c);
-    const double qs = c.dynamic_pressure_Pa * config_.reference.area_m2;
-    s.force_body = qs * s.coefficients.force;
-    s.moment_cg = qs * config_.reference.length_m * s.coefficients.moment -
-                  config_.mass.cg_offset.cross(s.force_body);
-  }
+  if (s.condition.dynamic_pressure_Pa > 0.0) apply_coefficients(s, aero_.coefficients(s.condition));
+}
+
+void FlightDynamics::apply_coefficients(Snapshot& s, const AeroCoefficients& c) const {
+  s.coefficients = c;
+  const double qs = s.condition.dynamic_pressure_Pa * config_.reference.area_m2;
+  s.force_body = qs * s.coefficients.force;
+  s.moment_cg = qs * config_.reference.length_m * s.coefficients.moment - config_.mass.cg_offset.cross(s.force_body);
 }
 
 Eigen::Vector3d FlightDynamics::rolled_angular_acceleration(const Snapshot& s, double angle) const {
   Snapshot turned = s;
-  FlightCondition& c = turned.condition;
-  const double co = std::cos(angle), si = std::sin(angle);
-  const Eigen::Vector3d w = c.body_rates;
-  c.body_rates = {w.x(), co * w.y() + si * w.z(), -si * w.y() + co * w.z()};  // Rx(angle)^T w
-  // incidence(): the roll orientation is 0 without cross-flow (alpha 0 or pi), else phi + angle.
-  if (c.alpha_total > 0.0 && c.alpha_total < kPi) c.roll_orientation = std::remainder(c.roll_orientation + angle, 2.0 * kPi);
+  turned.condition = turned_condition(s.condition, angle);
   add_aerodynamics(turned);
   return angular_acceleration(turned);
+}
+
+void FlightDynamics::rolled_angular_accelerations(const Snapshot& s, std::span<const double> angles,
+                                                  std::span<Eigen::Vector3d> out) const {
+  std::vector<FlightCondition> turned(angles.size());
+  for (std::size_t k = 0; k < angles.size(); ++k) turned[k] = turned_condition(s.condition, angles[k]);
+  const bool loaded = s.condition.dynamic_pressure_Pa > 0.0;
+  std::vector<AeroCoefficients> coefficients(loaded ? angles.size() : 0);
+  if (loaded) aero_.turned_coefficients(turned, coefficients);
+  Snapshot at = s;
+  for (std::size_t k = 0; k < angles.size(); ++k) {
+    at.condition = turned[k];
+    if (loaded) apply_coefficients(at, coefficients[k]);
+    out[k] = angular_acceleration(at);
+  }
 }
 
 Eigen::Vector3d FlightDynamics::angular_acceleration(const Snapshot& s) const {

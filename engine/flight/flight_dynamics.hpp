@@ -10,6 +10,7 @@
 // The flight condition uses the centre-of-mass air-relative velocity (the small velocity of the
 // reference point relative to it, w x r_cg, is neglected).
 #include <array>
+#include <span>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -56,6 +57,10 @@ class FlightDynamics {
   // turns each state 36 times). Equal to angular_acceleration(rolled_about_body_axis(x, angle))
   // up to rounding (tests/engine/flight/test_roll_balance.cpp).
   Eigen::Vector3d rolled_angular_acceleration(const Snapshot& s, double angle) const;
+  // out[k] = rolled_angular_acceleration(s, angles[k]) up to rounding, from one
+  // AeroModel::turned_coefficients sweep (which shares what the turn does not change).
+  void rolled_angular_accelerations(const Snapshot& s, std::span<const double> angles,
+                                    std::span<Eigen::Vector3d> out) const;
   void operator()(const State& x, State& dxdt, double t) const { rhs(x, dxdt, t); }
 
   const FlightConfig& config() const { return config_; }
@@ -68,6 +73,8 @@ class FlightDynamics {
   Eigen::Vector3d angular_acceleration(const Snapshot& s) const;
   // s.coefficients, s.force_body and s.moment_cg from s.condition (nothing when q = 0).
   void add_aerodynamics(Snapshot& s) const;
+  // s.coefficients = c, and the force and moment about the centre of mass they give at s's q.
+  void apply_coefficients(Snapshot& s, const AeroCoefficients& c) const;
   const FlightConfig& config_;
   const AeroModel& aero_;
   const Atmosphere& atmosphere_;

@@ -34,14 +34,15 @@ RollBalance roll_balance_at_critical_spin(const FlightDynamics& dyn, const State
   at[state_index::rates] = sign * critical_spin;
   const RollControl& control = dyn.config().control;
   if (control.enabled) at[state_index::cant] = cant_command(control, t, sign * critical_spin);
-  std::vector<double> pdot(static_cast<std::size_t>(orientations));
+  const std::size_t n = static_cast<std::size_t>(orientations);
+  std::vector<double> angles(n), pdot(n);
+  for (std::size_t j = 0; j < n; ++j) angles[j] = 2.0 * std::numbers::pi * static_cast<double>(j) / orientations;
+  std::vector<Eigen::Vector3d> wdot(n);
+  dyn.rolled_angular_accelerations(dyn.snapshot(at), angles, wdot);  // the air data are those of every turn
   double mean = 0.0;
-  const Snapshot base = dyn.snapshot(at);  // the air data are those of every turn
-  for (int j = 0; j < orientations; ++j) {
-    const double angle = 2.0 * std::numbers::pi * j / orientations;
-    const double v = sign * dyn.rolled_angular_acceleration(base, angle).x();
-    pdot[static_cast<std::size_t>(j)] = v;
-    mean += v / orientations;
+  for (std::size_t j = 0; j < n; ++j) {
+    pdot[j] = sign * wdot[j].x();
+    mean += pdot[j] / orientations;
   }
   out.evaluated = true;
   out.drive = mean;

@@ -17,6 +17,8 @@
 // A template so that engine/flight needs no fins header: `Table` provides
 //   Loads lookup(double mach, double alpha, double roll, double cant) const;
 //   const Grid& grid() const;   // Grid: vectors mach, alpha, cant; int roll_count
+// and optionally Slice roll_slice(double mach, double alpha, double cant) const with
+// Loads Slice::at(double roll) const (lookup at one (mach, alpha, cant) for many rolls);
 // with Loads fields roll_moment, axial_force, normal_force, side_force, pitch_moment,
 // yaw_moment, peak_fin_normal_force, roll_damping, pitch_damping, magnus_side_force,
 // magnus_yaw_moment, roll_rate_normal_force, roll_rate_pitch_moment, status in the fins' non-rolling axes (e1 windward,
@@ -25,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <vector>
 
 #include "engine/flight/composite_aero.hpp"
@@ -58,27 +61,19 @@ class TableFinAero final : public FinAero {
   }
 
   FinCoefficients fins(double mach, double alpha, double phi, double cant) const override {
-    const auto l = table_.lookup(mach, alpha, phi, cant);
-    FinCoefficients f;
-    f.max_fin_normal = l.peak_fin_normal_force;
-    f.roll_damping = l.roll_damping;  // both modes: the fins damp roll whatever the roll moment model
-    f.pitch_damping = l.pitch_damping;  // and pitch (their pitch-rate-induced incidence)
-    f.magnus_side = -l.magnus_side_force;  // and their Magnus terms (rate derivatives like Clp)
-    f.magnus_yawing = -l.magnus_yaw_moment;
-    f.rate_normal = l.roll_rate_normal_force;  // in-plane: the frames agree (normal, pitching)
-    f.rate_pitching = l.roll_rate_pitch_moment;
-    f.status = clamped_lookup_status(l.status, mach, alpha, table_.grid().mach, table_.grid().alpha);
-    if (mode_ == FinModelMode::cant_only) {
-      f.ip.roll = cant_slope(mach, alpha) * cant;
-      return f;
+    return from_loads(table_.lookup(mach, alpha, phi, cant), mach, alpha, cant);
+  }
+
+  // A table with roll_slice(mach, alpha, cant) (AeroTable) interpolates Mach, alpha and cant
+  // once and then only in roll for each phi; others call fins() for each.
+  void fins_over_roll(double mach, double alpha, std::span<const double> phis, double cant,
+                      std::span<FinCoefficients> out) const override {
+    if constexpr (requires { table_.roll_slice(mach, alpha, cant).at(0.0); }) {
+      const auto slice = table_.roll_slice(mach, alpha, cant);
+      for (std::size_t k = 0; k < phis.size(); ++k) out[k] = from_loads(slice.at(phis[k]), mach, alpha, cant);
+    } else {
+      FinAero::fins_over_roll(mach, alpha, phis, cant, out);
     }
-    f.ip.roll = l.roll_moment;
-    f.ip.axial = l.axial_force;
-    f.ip.normal = l.normal_force;
-    f.ip.side = -l.side_force;
-    f.ip.pitching = l.pitch_moment;
-    f.ip.yawing = -l.yaw_moment;
-    return f;
   }
 
   // Cl_delta(Mach, alpha) of the cant-only model (per rad); 0 in full mode.
@@ -110,6 +105,31 @@ class TableFinAero final : public FinAero {
     }
     i = static_cast<std::size_t>(std::upper_bound(grid.begin(), grid.end(), x) - grid.begin()) - 1;
     f = (x - grid[i]) / (grid[i + 1] - grid[i]);
+  }
+
+  // FinCoefficients from a lookup's loads at (mach, alpha, cant) (its phi is in the loads).
+  template <class Loads>
+  FinCoefficients from_loads(const Loads& l, double mach, double alpha, double cant) const {
+    FinCoefficients f;
+    f.max_fin_normal = l.peak_fin_normal_force;
+    f.roll_damping = l.roll_damping;  // both modes: the fins damp roll whatever the roll moment model
+    f.pitch_damping = l.pitch_damping;  // and pitch (their pitch-rate-induced incidence)
+    f.magnus_side = -l.magnus_side_force;  // and their Magnus terms (rate derivatives like Clp)
+    f.magnus_yawing = -l.magnus_yaw_moment;
+    f.rate_normal = l.roll_rate_normal_force;  // in-plane: the frames agree (normal, pitching)
+    f.rate_pitching = l.roll_rate_pitch_moment;
+    f.status = clamped_lookup_status(l.status, mach, alpha, table_.grid().mach, table_.grid().alpha);
+    if (mode_ == FinModelMode::cant_only) {
+      f.ip.roll = cant_slope(mach, alpha) * cant;
+      return f;
+    }
+    f.ip.roll = l.roll_moment;
+    f.ip.axial = l.axial_force;
+    f.ip.normal = l.normal_force;
+    f.ip.side = -l.side_force;
+    f.ip.pitching = l.pitch_moment;
+    f.ip.yawing = -l.yaw_moment;
+    return f;
   }
 
   void build_cant_slope() {

@@ -13,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -81,6 +82,10 @@ class TableAero final : public flight::AeroModel {
 
   flight::AeroCoefficients coefficients(const flight::FlightCondition& c) const override {
     return composite_->coefficients(c);
+  }
+  void turned_coefficients(std::span<const flight::FlightCondition> turned,
+                           std::span<flight::AeroCoefficients> out) const override {
+    composite_->turned_coefficients(turned, out);
   }
   flight::StaticStability stability(double mach, double alpha_total) const override {
     return composite_->stability(mach, alpha_total);

@@ -131,6 +131,40 @@ TEST(AeroTable, RollIsPeriodicAndLookupContinuous) {
   EXPECT_NEAR(t.lookup(8.0 - eps, a, r, c).yaw_moment, t.lookup(8.0 + eps, a, r, c).yaw_moment, 1e-9);
 }
 
+// roll_slice (the roll balance's sweep over 36 rolls at one Mach, alpha and cant) against
+// lookup() itself: the same numbers up to rounding at rolls on nodes, between them, across
+// the 0/360 seam and beyond one turn, inside the grid and clamped outside it; a slice taken
+// at the wrong cell or weighted a node off differs by the table's variation (percent).
+TEST(AeroTable, RollSliceIsTheLookupAtEveryRoll) {
+  const AeroTable t = AeroTable::build(synthetic_inputs(), small_grid(), 2);
+  double largest_change = 0.0;
+  for (const double m : {5.0, 6.0, 7.1, 10.0, 12.0})
+    for (const double a : {0.0, deg_to_rad(3.3), deg_to_rad(20.0), deg_to_rad(25.0)})
+      for (const double c : {deg_to_rad(-9.0), deg_to_rad(0.7), deg_to_rad(8.0)}) {
+        const AeroTableRollSlice slice = t.roll_slice(m, a, c);
+        for (const double r : {0.0, deg_to_rad(5.0), 0.123, 1.0, 3.0, 6.27, -0.4, 7.5, 2.0 * kPi}) {
+          const FinSetLoads ref = t.lookup(m, a, r, c), got = slice.at(r);
+          const double scale = std::abs(ref.normal_force) + std::abs(ref.roll_moment) + std::abs(ref.pitch_moment) + 1e-12;
+          EXPECT_NEAR(got.roll_moment, ref.roll_moment, 1e-13 * scale) << m << " " << a << " " << c << " " << r;
+          EXPECT_NEAR(got.axial_force, ref.axial_force, 1e-13 * std::abs(ref.axial_force));
+          EXPECT_NEAR(got.normal_force, ref.normal_force, 1e-13 * scale);
+          EXPECT_NEAR(got.side_force, ref.side_force, 1e-13 * scale);
+          EXPECT_NEAR(got.pitch_moment, ref.pitch_moment, 1e-13 * scale);
+          EXPECT_NEAR(got.yaw_moment, ref.yaw_moment, 1e-13 * scale);
+          EXPECT_NEAR(got.peak_fin_normal_force, ref.peak_fin_normal_force, 1e-13 * scale);
+          EXPECT_NEAR(got.roll_damping, ref.roll_damping, 1e-13 * std::abs(ref.roll_damping));
+          EXPECT_NEAR(got.pitch_damping, ref.pitch_damping, 1e-13 * std::abs(ref.pitch_damping) + 1e-18);
+          EXPECT_NEAR(got.magnus_side_force, ref.magnus_side_force, 1e-13 * scale);
+          EXPECT_NEAR(got.magnus_yaw_moment, ref.magnus_yaw_moment, 1e-13 * scale);
+          EXPECT_NEAR(got.roll_rate_normal_force, ref.roll_rate_normal_force, 1e-13 * scale);
+          EXPECT_NEAR(got.roll_rate_pitch_moment, ref.roll_rate_pitch_moment, 1e-13 * scale);
+          EXPECT_EQ(got.status, ref.status);
+          largest_change = std::max(largest_change, std::abs(ref.roll_moment - t.lookup(m, a, r + 0.05, c).roll_moment) / scale);
+        }
+      }
+  EXPECT_GT(largest_change, 1e-3);  // the roll moment does vary with roll: the check has teeth
+}
+
 TEST(AeroTable, SmoothRollLookupIsC1AndAtLeastAsAccurate) {
   // Catmull-Rom in roll: equals the nodes, continuous slope across roll grid lines (one-sided
   // difference quotients agree to O(h)), and its error at cell centres against direct

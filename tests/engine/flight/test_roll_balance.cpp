@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "engine/core/units.hpp"
 #include "engine/flight/composite_aero.hpp"
@@ -138,10 +139,15 @@ TEST(FlightRollBalance, TurningTheSnapshotIsTurningTheState) {
     const Snapshot s = d.snapshot(x);
     double spread = 0.0;
     const Eigen::Vector3d at0 = d.angular_acceleration(x);
-    for (const double angle : {0.0, 0.3, 1.7, 3.1, 4.4, 6.0}) {
+    const std::vector<double> angles = {0.0, 0.3, 1.7, 3.1, 4.4, 6.0};
+    std::vector<Eigen::Vector3d> sweep(angles.size());
+    d.rolled_angular_accelerations(s, angles, sweep);  // the roll balance's one-sweep path
+    for (std::size_t k = 0; k < angles.size(); ++k) {
+      const double angle = angles[k];
       const Eigen::Vector3d full = d.angular_acceleration(rolled_about_body_axis(x, angle));
       const Eigen::Vector3d fast = d.rolled_angular_acceleration(s, angle);
       EXPECT_NEAR((fast - full).norm(), 0.0, 1e-12 * full.norm()) << alpha << " " << angle;
+      EXPECT_NEAR((sweep[k] - full).norm(), 0.0, 1e-12 * full.norm()) << alpha << " " << angle;
       spread = std::max(spread, std::abs(full.x() - at0.x()));
     }
     EXPECT_GT(spread, 1e-3 * std::abs(at0.x())) << alpha;  // the roll term does depend on the turn

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "engine/core/units.hpp"
 #include "engine/vehicle/body_table_file.hpp"
@@ -178,6 +179,64 @@ TEST(TableAero, PrecomputedFinSlopesAreTheDirectLookupsAtEveryMach) {
   }
   EXPECT_GT(spread, 1e-3 * std::abs(first));  // the slopes do vary with Mach: the check has teeth
   EXPECT_LT(flight::fin_static_slopes(fins, 4.0).pitching_slope, 0.0);  // aft fins stabilise
+}
+
+// The roll balance's sweep (AeroModel::turned_coefficients): the table model evaluates the body
+// and trim once and the fins from one roll slice of the fin table (fins::AeroTableRollSlice);
+// the second method is coefficients() of each turned condition (flight::turned_condition).
+// A slice at the wrong Mach / alpha / cant cell, a roll weight off by a node, damping on
+// unturned rates, a trim or status lost in the shared parts would each be off by far more than
+// rounding; the turns move the coefficients by percent, so the check has teeth.
+TEST(TableAero, TheTurnedSweepIsEachTurnedConditionsCoefficients) {
+  const Vehicle v = paper_vehicle();
+  TableAeroOptions o = small_tables();
+  o.trim = {deg_to_rad(0.8), deg_to_rad(35.0)};
+  o.damping = {};  // the body's and fins' own damping, on the turned rates
+  const auto aero = table_aero(v, o, nullptr, 2);
+  flight::FlightCondition c;
+  c.speed_m_s = 3000.0;
+  c.dynamic_pressure_Pa = 2e4;
+  c.body_rates = {20.0, 0.7, -1.3};
+  c.reference_length_m = 0.4;
+  std::vector<double> angles;
+  for (int j = 0; j < 36; ++j) angles.push_back(2.0 * kPi * j / 36.0);
+  angles.push_back(-0.3);
+  angles.push_back(9.0);
+  int compared = 0, not_ok = 0;
+  for (const double mach : {3.0, 5.3, 8.0, 9.5})
+    for (const double alpha : {0.0, deg_to_rad(3.7), deg_to_rad(10.0), deg_to_rad(14.0)})
+      for (const double cant : {deg_to_rad(-3.0), deg_to_rad(0.9)}) {
+        c.mach = mach;
+        c.alpha_total = alpha;
+        c.roll_orientation = 0.61;
+        c.cant = cant;
+        std::vector<flight::FlightCondition> turned;
+        for (const double angle : angles) turned.push_back(flight::turned_condition(c, angle));
+        std::vector<flight::AeroCoefficients> sweep(angles.size());
+        aero->turned_coefficients(turned, sweep);
+        double spread = 0.0;
+        for (std::size_t k = 0; k < angles.size(); ++k) {
+          const flight::AeroCoefficients ref = aero->coefficients(turned[k]);
+          const double scale = ref.force.norm() + ref.moment.norm();
+          for (int i = 0; i < 3; ++i) {
+            EXPECT_NEAR(sweep[k].force[i], ref.force[i], 1e-13 * scale) << mach << " " << alpha << " " << k;
+            EXPECT_NEAR(sweep[k].moment[i], ref.moment[i], 1e-13 * scale) << mach << " " << alpha << " " << k;
+          }
+          EXPECT_NEAR(sweep[k].fin_roll, ref.fin_roll, 1e-13 * scale);
+          EXPECT_NEAR(sweep[k].max_fin_normal, ref.max_fin_normal, 1e-13 * std::abs(ref.max_fin_normal));
+          EXPECT_NEAR(sweep[k].roll_damping, ref.roll_damping, 1e-13 * std::abs(ref.roll_damping));
+          EXPECT_NEAR(sweep[k].pitch_damping, ref.pitch_damping, 1e-13 * std::abs(ref.pitch_damping));
+          EXPECT_EQ(sweep[k].status, ref.status);
+          not_ok += ref.status == Status::ok ? 0 : 1;
+          spread = std::max(spread, (ref.moment - sweep[0].moment).norm() / scale);
+          ++compared;
+        }
+        if (alpha > 0.0) {
+          EXPECT_GT(spread, 1e-2) << mach << " " << alpha;  // the turn matters
+        }
+      }
+  EXPECT_EQ(compared, 32 * 38);
+  EXPECT_GT(not_ok, 0);  // Mach 3 and 9.5 lie outside the table: statuses are compared too
 }
 
 // Every input family of the body table moves its key (so a cached file is never read for
