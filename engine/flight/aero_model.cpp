@@ -7,19 +7,6 @@
 
 namespace spinfin::flight {
 
-IncidencePlaneAxes incidence_plane_axes(double phi) {
-  const double s = std::sin(phi), c = std::cos(phi);
-  return {{0.0, s, c}, {0.0, c, -s}};  // z_ip, y_ip
-}
-
-void add_incidence_plane_to_body(const IncidencePlaneCoefficients& ip, const IncidencePlaneAxes& axes,
-                                 AeroCoefficients& body) {
-  const Eigen::Vector3d& z_ip = axes.z_ip;
-  const Eigen::Vector3d& y_ip = axes.y_ip;
-  body.force += Eigen::Vector3d(-ip.axial, 0.0, 0.0) + ip.side * y_ip - ip.normal * z_ip;
-  body.moment += Eigen::Vector3d(ip.roll, 0.0, 0.0) + ip.pitching * y_ip + ip.yawing * z_ip;
-}
-
 FlightCondition turned_condition(const FlightCondition& c, double angle) {
   FlightCondition t = c;
   const double co = std::cos(angle), si = std::sin(angle);

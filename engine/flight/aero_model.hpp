@@ -98,8 +98,34 @@ struct IncidencePlaneCoefficients {
 struct IncidencePlaneAxes {
   Eigen::Vector3d z_ip, y_ip;
 };
-IncidencePlaneAxes incidence_plane_axes(double phi);
-void add_incidence_plane_to_body(const IncidencePlaneCoefficients& ip, const IncidencePlaneAxes& axes,
-                                 AeroCoefficients& body);
+inline IncidencePlaneAxes incidence_plane_axes(double phi) {
+  const double s = std::sin(phi), c = std::cos(phi);
+  return {{0.0, s, c}, {0.0, c, -s}};  // z_ip, y_ip
+}
+
+inline void add_incidence_plane_to_body(const IncidencePlaneCoefficients& ip, const IncidencePlaneAxes& axes,
+                                 AeroCoefficients& body) {
+  // Component by component, in the order the vector expression
+  //   force += (-CA, 0, 0) + CY y_ip - CN z_ip,  moment += (Cl, 0, 0) + Cm y_ip + Cn z_ip
+  // evaluates (the same bits), and inline with incidence_plane_axes: as vector temporaries in
+  // a separate function, values stored in halves were read back whole (store-forwarding
+  // stalls), which made this the hottest function of a table-aero flight (perf,
+  // docs/performance.md).
+  const double yx = axes.y_ip.x(), yy = axes.y_ip.y(), yz = axes.y_ip.z();
+  const double zx = axes.z_ip.x(), zy = axes.z_ip.y(), zz = axes.z_ip.z();
+  const double fx = -ip.axial + ip.side * yx - ip.normal * zx;
+  const double fy = 0.0 + ip.side * yy - ip.normal * zy;
+  const double fz = 0.0 + ip.side * yz - ip.normal * zz;
+  const double mx = ip.roll + ip.pitching * yx + ip.yawing * zx;
+  const double my = 0.0 + ip.pitching * yy + ip.yawing * zy;
+  const double mz = 0.0 + ip.pitching * yz + ip.yawing * zz;
+  body.force.x() += fx;
+  body.force.y() += fy;
+  body.force.z() += fz;
+  body.moment.x() += mx;
+  body.moment.y() += my;
+  body.moment.z() += mz;
+}
+
 
 }  // namespace spinfin::flight
