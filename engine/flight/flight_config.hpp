@@ -39,8 +39,8 @@ struct StopConditions {
 
 // Boost.Odeint stepper of a flight, all with error control and a dense output for rows and
 // events: dopri5 = Dormand-Prince 5(4) (its own 4th-order interpolant); cash_karp54 = Cash-Karp
-// 5(4) and fehlberg78 = Runge-Kutta-Fehlberg 7(8) (a cubic Hermite interpolant between the step's
-// ends from their states and derivatives); bulirsch_stoer = Bulirsch-Stoer extrapolation (its
+// 5(4) and fehlberg78 = Runge-Kutta-Fehlberg 7(8) (a quintic Hermite interpolant from the states
+// and derivatives at the ends of the last two steps); bulirsch_stoer = Bulirsch-Stoer extrapolation (its
 // own dense output). docs/performance.md compares them on the shipped scenarios.
 enum class IntegratorMethod { dopri5, cash_karp54, fehlberg78, bulirsch_stoer };
 inline constexpr IntegratorMethod kIntegratorMethods[] = {IntegratorMethod::dopri5, IntegratorMethod::cash_karp54,

@@ -176,10 +176,12 @@ std::uint64_t step_budget(const IntegratorOptions& io, double max_time_s) {
 namespace {
 
 // A controlled Runge-Kutta stepper (Cash-Karp, Fehlberg) with the interface of Odeint's dense
-// output steppers (initialize, do_step, calc_state, current_state, current_time): between the
-// ends of the last step the state is the cubic Hermite interpolant of the two states and their
-// derivatives (error O(h^4) inside the step). The end's derivative is the next step's first
-// stage, so the interpolant costs no right-hand side.
+// output steppers (initialize, do_step, calc_state, current_state, current_time). Between the
+// ends of the last step the state is the Hermite interpolant of the states and derivatives at
+// the ends of the last two steps (quintic, error O(h^6) inside the step; the first step, with
+// no step before it, cubic, O(h^4)): a cubic over the last step alone would be the accuracy
+// limit of the rows at a high-order stepper's long steps. The end's derivative is the next
+// step's first stage, so the interpolant costs no right-hand side.
 template <class Controlled>
 class HermiteDenseOutput {
  public:
@@ -190,11 +192,14 @@ class HermiteDenseOutput {
     t1_ = t0;
     dt_ = dt0;
     have_derivative_ = false;
+    have_previous_ = false;
   }
   template <class System>
   std::pair<double, double> do_step(System system) {
     if (!have_derivative_) system(x1_, f1_, t1_);
+    have_previous_ = have_derivative_;
     have_derivative_ = true;
+    xp_ = x0_, fp_ = f0_, tp_ = t0_;
     x0_ = x1_, f0_ = f1_, t0_ = t1_;
     double t = t0_;
     State x = x0_;
@@ -206,24 +211,55 @@ class HermiteDenseOutput {
     x1_ = x;
     t1_ = t;
     system(x1_, f1_, t1_);
+    build_interpolant();
     return {t0_, t1_};
   }
+  // The Newton form on the nodes t0, t0, t1, t1 (then tp, tp): x(t) = c0 + (t - t0) (c1 +
+  // (t - t0) (c2 + (t - t1) (c3 + (t - t1) (c4 + (t - tp) c5)))).
   void calc_state(double t, State& x) const {
-    const double h = t1_ - t0_;
-    const double s = h > 0.0 ? (t - t0_) / h : 1.0;
-    const double s2 = s * s, s3 = s2 * s;
-    const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-    for (std::size_t i = 0; i < x.size(); ++i)
-      x[i] = h00 * x0_[i] + h10 * h * f0_[i] + h01 * x1_[i] + h11 * h * f1_[i];
+    const double a = t - t0_, b = t - t1_, e = t - tp_;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const auto& c = coefficients_[i];
+      x[i] = c[0] + a * (c[1] + a * (c[2] + b * (c[3] + b * (c[4] + e * c[5]))));
+    }
   }
   const State& current_state() const { return x1_; }
   double current_time() const { return t1_; }
 
  private:
+  // Divided differences on the confluent nodes (t0, t0, t1, t1, tp, tp), ordered so that the
+  // cubic on the last step alone is the first four terms; without a previous step c4 = c5 = 0.
+  void build_interpolant() {
+    const double h = t1_ - t0_;
+    for (std::size_t i = 0; i < x1_.size(); ++i) {
+      auto& c = coefficients_[i];
+      const double s01 = h > 0.0 ? (x1_[i] - x0_[i]) / h : f0_[i];  // x[t0, t1]
+      const double d001 = h > 0.0 ? (s01 - f0_[i]) / h : 0.0;      // x[t0, t0, t1]
+      const double d011 = h > 0.0 ? (f1_[i] - s01) / h : 0.0;      // x[t0, t1, t1]
+      const double d0011 = h > 0.0 ? (d011 - d001) / h : 0.0;      // x[t0, t0, t1, t1]
+      c = {x0_[i], f0_[i], d001, d0011, 0.0, 0.0};
+      if (!have_previous_ || !(t0_ > tp_)) continue;
+      const double g = t0_ - tp_, gh = t1_ - tp_;
+      // x[tp, t0], x[tp, tp, t0], x[tp, t0, t0], then up to x[tp, tp, t0, t0, t1, t1].
+      const double sp0 = (x0_[i] - xp_[i]) / g;
+      const double dpp0 = (sp0 - fp_[i]) / g;
+      const double dp00 = (f0_[i] - sp0) / g;
+      const double dpp00 = (dp00 - dpp0) / g;
+      const double dp001 = (d001 - dp00) / gh;            // x[tp, t0, t0, t1]
+      const double dpp001 = (dp001 - dpp00) / gh;         // x[tp, tp, t0, t0, t1]
+      const double dp0011 = (d0011 - dp001) / (t1_ - tp_);  // x[tp, t0, t0, t1, t1]
+      const double dpp0011 = (dp0011 - dpp001) / (t1_ - tp_);  // x[tp, tp, t0, t0, t1, t1]
+      // Newton form on (t0, t0, t1, t1, tp, tp): c4 = x[t0, t0, t1, t1, tp], c5 the sixth.
+      c[4] = dp0011;
+      c[5] = dpp0011;
+    }
+  }
+
   Controlled stepper_;
-  State x0_{}, f0_{}, x1_{}, f1_{};
-  double t0_ = 0.0, t1_ = 0.0, dt_ = 0.0;
-  bool have_derivative_ = false;
+  State xp_{}, fp_{}, x0_{}, f0_{}, x1_{}, f1_{};
+  double tp_ = 0.0, t0_ = 0.0, t1_ = 0.0, dt_ = 0.0;
+  bool have_derivative_ = false, have_previous_ = false;
+  std::array<std::array<double, 6>, kStateSize> coefficients_{};
 };
 
 // The integration of one flight with `stepper` (rows, events, budgets); sets out.rows, steps,

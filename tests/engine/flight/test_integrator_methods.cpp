@@ -1,7 +1,7 @@
 // Every IntegratorMethod flies the NESC tumbling brick (tests/support/nesc_check_case.hpp) to the
 // check case's body rates, with steps far longer than its 5 s rows, so the rows come from each
-// stepper's dense output (Odeint's own for dopri5 and Bulirsch-Stoer, the cubic Hermite
-// interpolant for Cash-Karp and Fehlberg); and each method is the stepper it names (its
+// stepper's dense output (Odeint's own for dopri5 and Bulirsch-Stoer, the Hermite interpolant
+// over the last two steps for Cash-Karp and Fehlberg); and each method is the stepper it names (its
 // right-hand sides per step).
 #include <gtest/gtest.h>
 

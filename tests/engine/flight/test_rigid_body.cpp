@@ -109,6 +109,32 @@ TEST(FlightRigidBody, AxisymmetricPrecessionMatchesAnalyticSolution) {
                    "torque-free coning about H at |H|/It (Goldstein 5.6)");
 }
 
+// The rows of Cash-Karp and Fehlberg flights come from the interpolant over the last two steps
+// (fly.cpp, HermiteDenseOutput: quintic, O(h^6)). Fehlberg 7(8) at tolerance 1e-12 takes steps
+// of ~22 ms on the symmetric top (spin 10 rad/s, the (q, r) pair turning at 7.5 rad/s), ~11
+// rows of 2 ms each: its rows must follow the closed form (Goldstein 5.6) to 1e-8 rad/s. They
+// do to 4.2e-9; a cubic Hermite over the last step alone (O(h^4), the interpolant before
+// 2026-12-24, tried as a mutation) is off by 1.9e-6.
+TEST(FlightRigidBody, RowsBetweenLongFehlbergStepsFollowTheSymmetricTop) {
+  const double ix = 0.5, it = 2.0, p = 10.0, q0 = 1.0;
+  FlightConfig c = torque_free(ix, it, it, {p, q0, 0.0}, 20.0);
+  c.integrator.method = IntegratorMethod::fehlberg78;
+  c.integrator.abs_tol = c.integrator.rel_tol = 1e-12;
+  c.integrator.max_step_s = 0.2;
+  c.integrator.output_interval_s = 0.002;
+  const FlightResult r = fly(c, kNoAero, kVacuum);
+  EXPECT_LT(r.steps, 1000);  // steps of ~22 ms: ~11 rows each, interpolated
+  const double lambda = (it - ix) / it * p;
+  double worst = 0.0;
+  for (const TrajectoryRow& row : r.rows) {
+    const double t = row.time_s;
+    worst = std::max(worst, std::abs(row.body_rates.y() - q0 * std::cos(lambda * t)));
+    worst = std::max(worst, std::abs(row.body_rates.z() + q0 * std::sin(lambda * t)));
+  }
+  EXPECT_VALIDATED(worst, 0.0, 1e-8, "symmetric top, Fehlberg 7(8) rows between 0.2 s steps: max body-rate error, rad/s",
+                   "Euler's equations, body-frame precession (It - Ix)/It p (Goldstein 5.6)");
+}
+
 TEST(FlightRigidBody, AsymmetricBodyMatchesJacobiEllipticSolution) {
   // Euler's equations for I1 < I2 < I3 with M^2 > 2 E I2 (rotation about the minor axis
   // family): Landau & Lifshitz, Mechanics, sec. 37, eqs. 37.10:
