@@ -7,12 +7,23 @@
 
 namespace spinfin::flight {
 
-FlightCondition turned_condition(const FlightCondition& c, double angle) {
+RollTurn roll_turn(double angle) { return {angle, std::cos(angle), std::sin(angle)}; }
+
+FlightCondition turned_condition(const FlightCondition& c, double angle) { return turned_condition(c, roll_turn(angle)); }
+
+FlightCondition turned_condition(const FlightCondition& c, const RollTurn& turn) {
   FlightCondition t = c;
-  const double co = std::cos(angle), si = std::sin(angle);
+  const double co = turn.cos, si = turn.sin;
   const Eigen::Vector3d& w = c.body_rates;
   t.body_rates = {w.x(), co * w.y() + si * w.z(), -si * w.y() + co * w.z()};  // Rx(angle)^T w
-  if (c.alpha_total > 0.0 && c.alpha_total < kPi) t.roll_orientation = std::remainder(c.roll_orientation + angle, 2.0 * kPi);
+  if (c.alpha_total > 0.0 && c.alpha_total < kPi) {
+    // phi + angle into (-pi, pi]: for a sum in (-pi, 3pi) (phi from incidence(), a turn of one
+    // revolution or less) subtracting 2 pi once is exact (Sterbenz) and is what std::remainder
+    // returns, at a fraction of its cost (the roll balance turns ~20,000 times a flight).
+    const double sum = c.roll_orientation + turn.angle;
+    t.roll_orientation = sum > -kPi && sum < 3.0 * kPi ? (sum > kPi ? sum - 2.0 * kPi : sum)
+                                                         : std::remainder(sum, 2.0 * kPi);
+  }
   return t;
 }
 

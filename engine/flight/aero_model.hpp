@@ -64,6 +64,12 @@ struct StaticStability {
 // alpha 0 or pi, as incidence() gives), body rates Rx(angle)^T (p, q, r). The roll balance at
 // the critical spin turns each state through 36 such angles (engine/flight/roll_balance.hpp).
 FlightCondition turned_condition(const FlightCondition& c, double angle);
+// A turn with its cosine and sine, for sweeps that turn many states through the same angles.
+struct RollTurn {
+  double angle = 0.0, cos = 1.0, sin = 0.0;
+};
+RollTurn roll_turn(double angle);
+FlightCondition turned_condition(const FlightCondition& c, const RollTurn& turn);
 
 // Pure-virtual, const and thread-safe: one model may be shared by many trajectories at once.
 class AeroModel {

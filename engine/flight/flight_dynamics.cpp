@@ -8,7 +8,9 @@
 namespace spinfin::flight {
 
 void incidence(const Eigen::Vector3d& v_body, double& alpha_total, double& roll_orientation) {
-  const double cross = std::hypot(v_body.y(), v_body.z());
+  // sqrt of the sum, not std::hypot: air-relative speeds are far from overflow, and hypot's
+  // care for it was 3% of a table-aero flight (perf).
+  const double cross = std::sqrt(v_body.y() * v_body.y() + v_body.z() * v_body.z());
   alpha_total = std::atan2(cross, v_body.x());
   roll_orientation = cross > 0.0 ? std::atan2(v_body.y(), v_body.z()) : 0.0;
 }
@@ -105,15 +107,15 @@ Eigen::Vector3d FlightDynamics::rolled_angular_acceleration(const Snapshot& s, d
   return angular_acceleration(turned);
 }
 
-void FlightDynamics::rolled_angular_accelerations(const Snapshot& s, std::span<const double> angles,
+void FlightDynamics::rolled_angular_accelerations(const Snapshot& s, std::span<const RollTurn> turns,
                                                   std::span<Eigen::Vector3d> out) const {
-  std::vector<FlightCondition> turned(angles.size());
-  for (std::size_t k = 0; k < angles.size(); ++k) turned[k] = turned_condition(s.condition, angles[k]);
+  std::vector<FlightCondition> turned(turns.size());
+  for (std::size_t k = 0; k < turns.size(); ++k) turned[k] = turned_condition(s.condition, turns[k]);
   const bool loaded = s.condition.dynamic_pressure_Pa > 0.0;
-  std::vector<AeroCoefficients> coefficients(loaded ? angles.size() : 0);
+  std::vector<AeroCoefficients> coefficients(loaded ? turns.size() : 0);
   if (loaded) aero_.turned_coefficients(turned, coefficients);
   Snapshot at = s;
-  for (std::size_t k = 0; k < angles.size(); ++k) {
+  for (std::size_t k = 0; k < turns.size(); ++k) {
     at.condition = turned[k];
     if (loaded) apply_coefficients(at, coefficients[k]);
     out[k] = angular_acceleration(at);

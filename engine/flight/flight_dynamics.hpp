@@ -57,9 +57,9 @@ class FlightDynamics {
   // turns each state 36 times). Equal to angular_acceleration(rolled_about_body_axis(x, angle))
   // up to rounding (tests/engine/flight/test_roll_balance.cpp).
   Eigen::Vector3d rolled_angular_acceleration(const Snapshot& s, double angle) const;
-  // out[k] = rolled_angular_acceleration(s, angles[k]) up to rounding, from one
+  // out[k] = rolled_angular_acceleration(s, turns[k].angle) up to rounding, from one
   // AeroModel::turned_coefficients sweep (which shares what the turn does not change).
-  void rolled_angular_accelerations(const Snapshot& s, std::span<const double> angles,
+  void rolled_angular_accelerations(const Snapshot& s, std::span<const RollTurn> turns,
                                     std::span<Eigen::Vector3d> out) const;
   void operator()(const State& x, State& dxdt, double t) const { rhs(x, dxdt, t); }
 

@@ -231,27 +231,27 @@ class HermiteDenseOutput {
   // cubic on the last step alone is the first four terms; without a previous step c4 = c5 = 0.
   void build_interpolant() {
     const double h = t1_ - t0_;
+    const double ih = h > 0.0 ? 1.0 / h : 0.0;  // reciprocals once per step, not per component
+    const bool two_steps = have_previous_ && t0_ > tp_ && h > 0.0;
+    const double ig = two_steps ? 1.0 / (t0_ - tp_) : 0.0, igh = two_steps ? 1.0 / (t1_ - tp_) : 0.0;
     for (std::size_t i = 0; i < x1_.size(); ++i) {
       auto& c = coefficients_[i];
-      const double s01 = h > 0.0 ? (x1_[i] - x0_[i]) / h : f0_[i];  // x[t0, t1]
-      const double d001 = h > 0.0 ? (s01 - f0_[i]) / h : 0.0;      // x[t0, t0, t1]
-      const double d011 = h > 0.0 ? (f1_[i] - s01) / h : 0.0;      // x[t0, t1, t1]
-      const double d0011 = h > 0.0 ? (d011 - d001) / h : 0.0;      // x[t0, t0, t1, t1]
+      const double s01 = h > 0.0 ? (x1_[i] - x0_[i]) * ih : f0_[i];  // x[t0, t1]
+      const double d001 = (s01 - f0_[i]) * ih;                         // x[t0, t0, t1]
+      const double d011 = (f1_[i] - s01) * ih;                         // x[t0, t1, t1]
+      const double d0011 = (d011 - d001) * ih;                         // x[t0, t0, t1, t1]
       c = {x0_[i], f0_[i], d001, d0011, 0.0, 0.0};
-      if (!have_previous_ || !(t0_ > tp_)) continue;
-      const double g = t0_ - tp_, gh = t1_ - tp_;
+      if (!two_steps) continue;
       // x[tp, t0], x[tp, tp, t0], x[tp, t0, t0], then up to x[tp, tp, t0, t0, t1, t1].
-      const double sp0 = (x0_[i] - xp_[i]) / g;
-      const double dpp0 = (sp0 - fp_[i]) / g;
-      const double dp00 = (f0_[i] - sp0) / g;
-      const double dpp00 = (dp00 - dpp0) / g;
-      const double dp001 = (d001 - dp00) / gh;            // x[tp, t0, t0, t1]
-      const double dpp001 = (dp001 - dpp00) / gh;         // x[tp, tp, t0, t0, t1]
-      const double dp0011 = (d0011 - dp001) / (t1_ - tp_);  // x[tp, t0, t0, t1, t1]
-      const double dpp0011 = (dp0011 - dpp001) / (t1_ - tp_);  // x[tp, tp, t0, t0, t1, t1]
-      // Newton form on (t0, t0, t1, t1, tp, tp): c4 = x[t0, t0, t1, t1, tp], c5 the sixth.
-      c[4] = dp0011;
-      c[5] = dpp0011;
+      const double sp0 = (x0_[i] - xp_[i]) * ig;
+      const double dpp0 = (sp0 - fp_[i]) * ig;
+      const double dp00 = (f0_[i] - sp0) * ig;
+      const double dpp00 = (dp00 - dpp0) * ig;
+      const double dp001 = (d001 - dp00) * igh;     // x[tp, t0, t0, t1]
+      const double dpp001 = (dp001 - dpp00) * igh;  // x[tp, tp, t0, t0, t1]
+      // Newton form on (t0, t0, t1, t1, tp, tp): c4 = x[tp, t0, t0, t1, t1], c5 the sixth.
+      c[4] = (d0011 - dp001) * igh;
+      c[5] = (c[4] - dpp001) * igh;
     }
   }
 

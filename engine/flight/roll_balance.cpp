@@ -25,24 +25,32 @@ State rolled_about_body_axis(const State& x, double angle) {
   return y;
 }
 
-RollBalance roll_balance_at_critical_spin(const FlightDynamics& dyn, const State& x, double t,
-                                          double critical_spin, int orientations) {
+namespace {
+
+// The orientations' equally spaced turns, with their cosines and sines: built once per flight.
+std::vector<RollTurn> equal_turns(int orientations) {
+  std::vector<RollTurn> turns;
+  for (int j = 0; j < orientations; ++j) turns.push_back(roll_turn(2.0 * std::numbers::pi * j / orientations));
+  return turns;
+}
+
+RollBalance balance(const FlightDynamics& dyn, const State& x, double t, double critical_spin,
+                    const std::vector<RollTurn>& turns) {
   RollBalance out;
-  if (!(critical_spin > 0.0) || orientations < 3) return out;
+  if (!(critical_spin > 0.0) || turns.size() < 3) return out;
   const double sign = x[state_index::rates] < 0.0 ? -1.0 : 1.0;
   State at = x;
   at[state_index::rates] = sign * critical_spin;
   const RollControl& control = dyn.config().control;
   if (control.enabled) at[state_index::cant] = cant_command(control, t, sign * critical_spin);
-  const std::size_t n = static_cast<std::size_t>(orientations);
-  std::vector<double> angles(n), pdot(n);
-  for (std::size_t j = 0; j < n; ++j) angles[j] = 2.0 * std::numbers::pi * static_cast<double>(j) / orientations;
+  const std::size_t n = turns.size();
   std::vector<Eigen::Vector3d> wdot(n);
-  dyn.rolled_angular_accelerations(dyn.snapshot(at), angles, wdot);  // the air data are those of every turn
+  dyn.rolled_angular_accelerations(dyn.snapshot(at), turns, wdot);  // the air data are those of every turn
+  std::vector<double> pdot(n);
   double mean = 0.0;
   for (std::size_t j = 0; j < n; ++j) {
     pdot[j] = sign * wdot[j].x();
-    mean += pdot[j] / orientations;
+    mean += pdot[j] / static_cast<double>(n);
   }
   out.evaluated = true;
   out.drive = mean;
@@ -51,6 +59,14 @@ RollBalance roll_balance_at_critical_spin(const FlightDynamics& dyn, const State
     out.hold_high = std::max(out.hold_high, v - mean);
   }
   return out;
+}
+
+}  // namespace
+
+RollBalance roll_balance_at_critical_spin(const FlightDynamics& dyn, const State& x, double t,
+                                          double critical_spin, int orientations) {
+  if (orientations < 3) return {};
+  return balance(dyn, x, t, critical_spin, equal_turns(orientations));
 }
 
 State row_state(const TrajectoryRow& row) {
@@ -70,9 +86,9 @@ void add_roll_balance(const FlightDynamics& dyn, double band, std::vector<Trajec
   const auto in_band = [&](std::size_t k) {
     return in_resonance(rows[k].body_rates.x(), rows[k].critical_spin, band);
   };
+  const std::vector<RollTurn> turns = orientations < 3 ? std::vector<RollTurn>{} : equal_turns(orientations);
   const auto evaluate = [&](std::size_t k) {
-    rows[k].roll_balance =
-        roll_balance_at_critical_spin(dyn, row_state(rows[k]), rows[k].time_s, rows[k].critical_spin, orientations);
+    rows[k].roll_balance = balance(dyn, row_state(rows[k]), rows[k].time_s, rows[k].critical_spin, turns);
   };
   for (std::size_t a = 0; a < rows.size();) {
     if (!in_band(a)) {

@@ -115,6 +115,28 @@ TEST(FlightRollBalance, TurningAboutTheBodyAxisKeepsIncidenceAndInertialRates) {
   EXPECT_EQ(y[state_index::rates], x[state_index::rates]);  // p unchanged
 }
 
+// turned_condition wraps phi + angle into (-pi, pi] by one exact subtraction where it can; the
+// second method is std::remainder, bit for bit, over phi in (-pi, pi] (its ends included) and
+// turns of one revolution, and through the remainder fallback for turns beyond it.
+TEST(FlightRollBalance, TurnedRollOrientationIsTheRemainderBitForBit) {
+  FlightCondition c;
+  c.alpha_total = 0.2;
+  int compared = 0;
+  for (int i = 0; i <= 400; ++i) {
+    c.roll_orientation = i == 0 ? std::nextafter(-kPi, 0.0) : i == 400 ? kPi : -kPi + 2.0 * kPi * i / 400.0;
+    for (int j = -40; j <= 140; ++j) {
+      const double angle = 2.0 * kPi * j / 100.0;  // -0.4 ... 1.4 revolutions
+      EXPECT_EQ(turned_condition(c, angle).roll_orientation, std::remainder(c.roll_orientation + angle, 2.0 * kPi))
+          << c.roll_orientation << " " << angle;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 401 * 181);
+  c.alpha_total = 0.0;  // no cross-flow: the orientation stays 0 whatever the turn
+  c.roll_orientation = 0.0;
+  EXPECT_EQ(turned_condition(c, 1.0).roll_orientation, 0.0);
+}
+
 // The roll balance's shortcut (FlightDynamics::rolled_angular_acceleration: the snapshot's air
 // data kept, only phi and the rates turned) against the second method, the full state turned
 // (rolled_about_body_axis) and its own snapshot: same rate equation to rounding, with every
@@ -140,8 +162,10 @@ TEST(FlightRollBalance, TurningTheSnapshotIsTurningTheState) {
     double spread = 0.0;
     const Eigen::Vector3d at0 = d.angular_acceleration(x);
     const std::vector<double> angles = {0.0, 0.3, 1.7, 3.1, 4.4, 6.0};
+    std::vector<RollTurn> turns;
+    for (const double a : angles) turns.push_back(roll_turn(a));
     std::vector<Eigen::Vector3d> sweep(angles.size());
-    d.rolled_angular_accelerations(s, angles, sweep);  // the roll balance's one-sweep path
+    d.rolled_angular_accelerations(s, turns, sweep);  // the roll balance's one-sweep path
     for (std::size_t k = 0; k < angles.size(); ++k) {
       const double angle = angles[k];
       const Eigen::Vector3d full = d.angular_acceleration(rolled_about_body_axis(x, angle));
