@@ -5,12 +5,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace spinfin::studies {
 
 namespace {
-
-constexpr int kG10MaxChars = 32;  // the longest %.10g text ("-1.234567891e-300") fits
 
 char* write_g10_slow(char* p, double x) {
   return std::to_chars(p, p + kG10MaxChars, x, std::chars_format::general, 10).ptr;
@@ -116,7 +115,8 @@ Scaled scaled(std::uint64_t m, int q, int k) {
   return s;
 }
 
-// The bytes of append_g10 written at `p` (room for kG10MaxChars); returns their end.
+}  // namespace
+
 char* write_g10(char* p, double x) {
   const double a = std::fabs(x);
   if (!(a >= 1e-18 && a < 1e27)) {  // also zero, NaN, infinities
@@ -151,30 +151,39 @@ char* write_g10(char* p, double x) {
     n /= 10;
     ++e;
   }
-  char d[10];
-  for (int i = 8; i >= 0; i -= 2) {  // two digits per division
-    const std::size_t pair = 2 * static_cast<std::size_t>(n % 100);
-    d[i] = kDigitPairs[pair];
-    d[i + 1] = kDigitPairs[pair + 1];
-    n /= 100;
-  }
-  int significant = 10;
-  while (significant > 1 && d[significant - 1] == '0') --significant;
+  // The ten digits, in two independent halves of five (shorter dependency chains than five
+  // divisions by 100 in a row), then scratch: the copies below move 16 bytes at a time.
+  char d[32] = {};
+  const auto five = [](std::uint32_t v, char* out) {  // v < 100000
+    const std::uint32_t rest = v % 10000, high = rest / 100, low = rest % 100;
+    out[0] = static_cast<char>('0' + v / 10000);
+    std::memcpy(out + 1, &kDigitPairs[2 * high], 2);
+    std::memcpy(out + 3, &kDigitPairs[2 * low], 2);
+  };
+  five(static_cast<std::uint32_t>(n / 100000), d);
+  five(static_cast<std::uint32_t>(n % 100000), d + 5);
+  // Trailing '0' digits (at most 9: n >= 1e9) from the last eight characters as one word:
+  // its high zero bytes after subtracting '0' from each (little-endian: d[9] is the top byte).
+  std::uint64_t tail = 0;
+  std::memcpy(&tail, d + 2, 8);
+  tail ^= 0x3030303030303030ULL;
+  const int zeros = tail == 0 ? (d[1] == '0' ? 9 : 8) : std::countl_zero(tail) / 8;
+  const int significant = 10 - zeros;
 
   if (x < 0) *p++ = '-';
-  if (e >= -4 && e < 10) {  // %g's fixed form, trailing zeros dropped
-    if (e >= 0) {
-      for (int i = 0; i <= e; ++i) *p++ = d[i];
-      if (significant > e + 1) {
-        *p++ = '.';
-        for (int i = e + 1; i < significant; ++i) *p++ = d[i];
-      }
+  if (e >= 0 && e < 10) {  // %g's fixed form, trailing zeros dropped: ddd.ddd
+    std::memcpy(p, d, 16);
+    if (significant > e + 1) {
+      p[e + 1] = '.';
+      std::memcpy(p + e + 2, d + e + 1, 16);
+      p += significant + 1;
     } else {
-      *p++ = '0';
-      *p++ = '.';
-      for (int i = 0; i < -e - 1; ++i) *p++ = '0';
-      for (int i = 0; i < significant; ++i) *p++ = d[i];
+      p += e + 1;
     }
+  } else if (e < 0 && e >= -4) {  // 0.000ddd
+    std::memcpy(p, "0.000000", 8);
+    std::memcpy(p + 1 - e, d, 16);
+    p += 1 - e + significant;
   } else {  // d.ddde+XX
     *p++ = d[0];
     if (significant > 1) {
@@ -189,8 +198,6 @@ char* write_g10(char* p, double x) {
   }
   return p;
 }
-
-}  // namespace
 
 void append_g10(std::string& out, double x) {
   char buf[kG10MaxChars];

@@ -12,4 +12,10 @@ namespace spinfin::studies {
 
 void append_g10(std::string& out, double x);
 
+// The same bytes written at `p`, which has room for kG10MaxChars (the bytes past the returned
+// end up to p + kG10MaxChars may be overwritten with scratch); returns their end (for writers
+// that fill a buffer of many numbers, trajectory.csv's rows).
+inline constexpr int kG10MaxChars = 32;  // the longest %.10g text ("-1.234567891e-300") fits
+char* write_g10(char* p, double x);
+
 }  // namespace spinfin::studies

@@ -4,7 +4,13 @@
 #include <cmath>
 #include <optional>
 #include <numbers>
+#include <memory>
 #include <string>
+#include <string_view>
+#include <vector>
+
+#include <oneapi/tbb/parallel_pipeline.h>
+#include <oneapi/tbb/task_arena.h>
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/units.hpp"
@@ -24,11 +30,19 @@ nlohmann::ordered_json finite_or_null(double x) {
 }  // namespace
 
 namespace {
-// One row's cells (see the header in trajectory_csv), ending in '\n'.
-void append_trajectory_row(std::string& out, const flight::TrajectoryRow& w) {
-  auto cell = [&out](double x) {
-    append_g10(out, x);
-    out += ',';
+// The most one row can take: 30 numbers, the status, 30 commas and the newline.
+constexpr std::size_t kMaxRowChars = 30 * (kG10MaxChars + 1) + 64 + 2;
+
+// One row's cells (see the header in trajectory_csv), ending in '\n', written at `p` (room for
+// kMaxRowChars); returns their end. Straight into the caller's buffer: appending each number to
+// a string (a capacity check and a copy per cell) was a third of the formatting.
+char* write_trajectory_row(char* p, const flight::TrajectoryRow& w) {
+  auto cell = [&p](double x) {
+    p = write_g10(p, x);
+    *p++ = ',';
+  };
+  auto text = [&p](std::string_view t) {
+    p = std::copy(t.begin(), t.end(), p);
   };
   cell(w.time_s);
   cell(w.altitude_m);
@@ -52,24 +66,25 @@ void append_trajectory_row(std::string& out, const flight::TrajectoryRow& w) {
   cell(w.spin_command / (2.0 * std::numbers::pi));
   cell(w.fin_roll_coefficient);
   cell(w.fin_normal_force_N);
-  out += status_name(w.status);
-  out += ',';
+  text(status_name(w.status));
+  *p++ = ',';
   // omega_n in Hz, beside the spin in Hz (the same quantity as omega_n_rad_s, another unit).
   cell(w.omega_n / (2.0 * std::numbers::pi));
   cell(w.reynolds_per_m);
-  if (w.entropy_swallowed_fraction) append_g10(out, *w.entropy_swallowed_fraction);  // empty: linear aerodynamics
-  out += ',';
+  if (w.entropy_swallowed_fraction) p = write_g10(p, *w.entropy_swallowed_fraction);  // empty: linear aerodynamics
+  *p++ = ',';
   cell(w.roll_damping);
   cell(w.pitch_damping);
   // The roll equation at p_crit, evaluated in the resonance band only (empty elsewhere).
   if (w.roll_balance.evaluated) {
     cell(w.roll_balance.drive);
     cell(w.roll_balance.hold_low);
-    append_g10(out, w.roll_balance.hold_high);
+    p = write_g10(p, w.roll_balance.hold_high);
   } else {
-    out += ",,";
+    text(",,");
   }
-  out += '\n';
+  *p++ = '\n';
+  return p;
 }
 
 constexpr std::string_view kTrajectoryHeader =
@@ -81,21 +96,46 @@ constexpr std::string_view kTrajectoryHeader =
     "entropy_swallowed_fraction,clp_per_rad,cmq_per_rad,roll_drive_at_critical_rad_s2,roll_hold_min_rad_s2,"
     "roll_hold_max_rad_s2\n";
 
-// The CSV in pieces of about 64 KB handed to `sink`: a 12,000-row flight's 4 MB text is never
-// held whole (its pages cost more system time than its formatting saves, docs/performance.md).
+// The CSV handed to `sink` in pieces (the header, then blocks of rows): a 12,000-row flight's
+// 4 MB text is never held whole (its pages cost more system time than its formatting saves,
+// docs/performance.md). The blocks are formatted in parallel in the caller's arena and handed
+// over in order, so the bytes are the same whatever the thread count: formatting and the
+// kernel's copy of the text are most of what a `spinfin fly` does after its flight.
 template <class Sink>
 void stream_trajectory_csv(const flight::FlightResult& r, Sink&& sink) {
-  constexpr std::size_t kPiece = 1 << 16;
-  std::string piece(kTrajectoryHeader);
-  piece.reserve(kPiece + 1024);
-  for (const flight::TrajectoryRow& w : r.rows) {
-    append_trajectory_row(piece, w);
-    if (piece.size() >= kPiece) {
-      sink(std::string_view(piece));
-      piece.clear();
-    }
-  }
-  if (!piece.empty()) sink(std::string_view(piece));
+  sink(kTrajectoryHeader);
+  constexpr std::size_t kBlockRows = 192;  // ~64 KB of text
+  struct Block {
+    std::size_t first = 0, end = 0, size = 0;
+    std::unique_ptr<char[]> text;
+  };
+  const std::size_t rows = r.rows.size();
+  std::size_t next = 0;
+  tbb::parallel_pipeline(
+      4 * static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()),
+      tbb::make_filter<void, std::shared_ptr<Block>>(tbb::filter_mode::serial_in_order,
+                                                     [&](tbb::flow_control& fc) {
+                                                       if (next >= rows) {
+                                                         fc.stop();
+                                                         return std::shared_ptr<Block>();
+                                                       }
+                                                       auto b = std::make_shared<Block>();
+                                                       b->first = next;
+                                                       b->end = next = std::min(rows, next + kBlockRows);
+                                                       return b;
+                                                     }) &
+          tbb::make_filter<std::shared_ptr<Block>, std::shared_ptr<Block>>(
+              tbb::filter_mode::parallel,
+              [&](std::shared_ptr<Block> b) {
+                b->text = std::make_unique_for_overwrite<char[]>((b->end - b->first) * kMaxRowChars);
+                char* p = b->text.get();
+                for (std::size_t k = b->first; k < b->end; ++k) p = write_trajectory_row(p, r.rows[k]);
+                b->size = static_cast<std::size_t>(p - b->text.get());
+                return b;
+              }) &
+          tbb::make_filter<std::shared_ptr<Block>, void>(
+              tbb::filter_mode::serial_in_order,
+              [&](std::shared_ptr<Block> b) { sink(std::string_view(b->text.get(), b->size)); }));
 }
 }  // namespace
 

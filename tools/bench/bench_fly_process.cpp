@@ -31,7 +31,9 @@ void fly_process(benchmark::State& state, const char* name) {
   const fs::path cache = out / "cache";
   fs::create_directories(out);
   using clock = std::chrono::steady_clock;
-  double fly_s = 0.0, process_s = 0.0;  // wall time of fly() alone and of the whole process, summed
+  // Wall time of the whole process, of fly() alone, of the set-up before it (scenario, atmosphere,
+  // tables) and of the outputs after it, summed over the iterations.
+  double fly_s = 0.0, process_s = 0.0, setup_s = 0.0, write_s = 0.0;
   auto once = [&] {
     const auto start = clock::now();
     const spinfin::studies::FlightScenario s = spinfin::studies::load_flight_scenario(scenario_path(name).string());
@@ -39,13 +41,17 @@ void fly_process(benchmark::State& state, const char* name) {
     const auto aero = spinfin::studies::make_aero(s, cache.string(), 1);
     const auto fly_start = clock::now();
     const spinfin::flight::FlightResult r = spinfin::flight::fly(s.config, *aero, *atmosphere);
-    fly_s += std::chrono::duration<double>(clock::now() - fly_start).count();
+    const auto write_start = clock::now();
     spinfin::studies::write_flight_outputs(out, r, s);
-    process_s += std::chrono::duration<double>(clock::now() - start).count();
+    const auto end = clock::now();
+    setup_s += std::chrono::duration<double>(fly_start - start).count();
+    fly_s += std::chrono::duration<double>(write_start - fly_start).count();
+    write_s += std::chrono::duration<double>(end - write_start).count();
+    process_s += std::chrono::duration<double>(end - start).count();
     return r;
   };
   spinfin::flight::FlightResult r = once();  // warms the table cache
-  fly_s = process_s = 0.0;
+  fly_s = process_s = setup_s = write_s = 0.0;
   for (auto _ : state) {
     r = once();
     benchmark::DoNotOptimize(r.summary.peak_alpha);
@@ -53,6 +59,8 @@ void fly_process(benchmark::State& state, const char* name) {
   // The same scenario's fly() (integration, rows, roll balance) timed inside each process: the
   // issue-15 target is process <= 2 x fly.
   state.counters["fly_ms"] = benchmark::Counter(1e3 * fly_s, benchmark::Counter::kAvgIterations);
+  state.counters["setup_ms"] = benchmark::Counter(1e3 * setup_s, benchmark::Counter::kAvgIterations);
+  state.counters["write_ms"] = benchmark::Counter(1e3 * write_s, benchmark::Counter::kAvgIterations);
   state.counters["process_per_fly"] = fly_s > 0.0 ? process_s / fly_s : 0.0;
   state.counters["rows"] = static_cast<double>(r.rows.size());
   state.counters["rhs"] = static_cast<double>(r.rhs_evaluations);

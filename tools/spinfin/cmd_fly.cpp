@@ -8,6 +8,8 @@
 // its inputs matches).
 // A non-empty --out holding another scenario's flight (or no flight) is refused unless --force. Progress on stderr: a line
 // when tables are built and every 2 s of wall time during the trajectory.
+#include <oneapi/tbb/task_arena.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -56,8 +58,8 @@ void register_fly(CLI::App& app) {
   cmd->add_flag("--no-cache", o->no_cache, "build the fin and body tables in memory only");
   cmd->add_flag("--force", o->force, "overwrite an --out folder that holds another scenario's flight (or other files)");
   cmd->add_option("--threads", o->threads,
-                  "threads for building the aerodynamic tables (default 0 = all cores; the "
-                  "trajectory itself runs on one thread)")
+                  "threads for building the aerodynamic tables and formatting trajectory.csv (default 0 = "
+                  "all cores; the trajectory itself runs on one thread)")
       ->check(number_in(0, 1024, false, false, "thread count"));
   cmd->callback([o] {
     const studies::FlightScenario s = studies::load_flight_scenario(o->scenario);
@@ -85,7 +87,9 @@ void register_fly(CLI::App& app) {
       std::fprintf(stderr, "spinfin fly: t = %.2f / %.2f s simulated, %.1f s wall\n", t, t_end, w);
     });
 
-    studies::write_flight_outputs(dir, r, s);
+    // trajectory.csv's rows are formatted in parallel (the same bytes on any thread count).
+    tbb::task_arena arena(o->threads > 0 ? o->threads : tbb::task_arena::automatic);
+    arena.execute([&] { studies::write_flight_outputs(dir, r, s); });
     const nlohmann::ordered_json summary = studies::flight_summary_json(r, s);
     print_json(summary);
   });

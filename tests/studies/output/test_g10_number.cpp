@@ -1,8 +1,9 @@
 // append_g10 against the C library's printf("%.10g") (the reference it reproduces) on values
 // chosen to break a hand-written formatter: exact ties at the 10th digit (printf rounds the exact
 // binary value half to even), values a hair either side of the rounding and of the fixed /
-// scientific switches (1e-4, 1e10), carries into a new digit (9.9999999996), every decade, and
-// random doubles of every sign and magnitude from 1e-30 to 1e30.
+// scientific switches (1e-4, 1e10), carries into a new digit (9.9999999996), every decade, every
+// count of trailing zeros in every position, and random doubles of every sign and magnitude from
+// 1e-30 to 1e30.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -50,6 +51,15 @@ TEST(G10Number, SameBytesAsPrintf) {
         xs.push_back(v);
         xs.push_back(-v);
       }
+  }
+  // Every count of trailing zero digits (1 to 9 of the ten) in every fixed-form position and
+  // beyond: 1.2, 1.23, ... 1.23456789 and 1.234567891 times 10^k.
+  for (int digits = 1; digits <= 10; ++digits) {
+    const double m = std::floor(1234567891.0 / std::pow(10.0, 10 - digits)) / std::pow(10.0, digits - 1);
+    for (int k = -7; k <= 12; ++k) {
+      xs.push_back(m * std::pow(10.0, k));
+      xs.push_back(-m * std::pow(10.0, k));
+    }
   }
   std::mt19937_64 rng(15);
   std::uniform_real_distribution<double> exponent(-30.0, 30.0), unit(0.0, 1.0);
