@@ -6,8 +6,9 @@
 // seed 2026. The tables are built once outside the timed loop (a study's shared cache after its
 // first sample); each iteration flies the 16 samples on one thread through the study runner's
 // batch entry (evaluate_batch), so items_per_second = trajectories / s / core.
-// /1: the same with the scenario's integrator switched to the opt-in of docs/performance.md's
-// integrator comparison ("method": "fehlberg78", "max_step_s": 0.05).
+// The scenario's integrator is what it ships (Fehlberg 7(8), tolerance 1e-6, 0.2 s step cap, the
+// choice of docs/performance.md's integrator comparison); /1 is the same study on the setting
+// it shipped before (Dormand-Prince 5(4), tolerance 1e-7, 0.01 s cap), for comparison.
 // Reads the scenario relative to this source file: run from a build of this tree.
 #include <benchmark/benchmark.h>
 
@@ -28,10 +29,11 @@ using nlohmann::json;
 
 constexpr int kSamples = 16;
 
-st::Study dispersion_on_tables(bool fehlberg) {
+st::Study dispersion_on_tables(bool former_dopri5) {
   const std::filesystem::path dir = std::filesystem::path(__FILE__).parent_path() / "../../configs/scenarios";
   json base = json::parse(std::ifstream(dir / "paper-blunt-fixed-cant.json"));
-  if (fehlberg) base["integrator"].update({{"method", "fehlberg78"}, {"max_step_s", 0.05}});
+  if (former_dopri5)
+    base["integrator"].update({{"method", "dopri5"}, {"max_step_s", 0.01}, {"rel_tol", 1e-7}, {"abs_tol", 1e-7}});
   const json doc = {
       {"kind", "trajectory"},
       {"base", base},
@@ -64,7 +66,7 @@ void BM_StudyThroughputTables(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * kSamples);  // trajectories
   state.counters["not_ok"] = static_cast<double>(not_ok);
-  state.SetLabel(state.range(0) == 1 ? "paper-blunt-fixed-cant x dispersion asymmetries, 1 thread, fehlberg78 0.05 s"
+  state.SetLabel(state.range(0) == 1 ? "paper-blunt-fixed-cant x dispersion asymmetries, 1 thread, former dopri5 1e-7"
                                      : "paper-blunt-fixed-cant x dispersion asymmetries, 1 thread");
 }
 BENCHMARK(BM_StudyThroughputTables)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -37,7 +37,7 @@ namespace fs = std::filesystem;
 struct Setting {
   IntegratorMethod method;
   double tol;         // abs = rel
-  double max_step_s;  // 0: the scenario's
+  double max_step_s;
 };
 
 FlightResult fly_with(spinfin::studies::FlightScenario s, const spinfin::flight::AeroModel& aero,
@@ -45,7 +45,7 @@ FlightResult fly_with(spinfin::studies::FlightScenario s, const spinfin::flight:
   auto& io = s.config.integrator;
   io.method = setting.method;
   io.abs_tol = io.rel_tol = setting.tol;
-  if (setting.max_step_s > 0.0) io.max_step_s = setting.max_step_s;
+  io.max_step_s = setting.max_step_s;
   return spinfin::flight::fly(s.config, aero, atmosphere);
 }
 
@@ -76,29 +76,31 @@ void compare(const std::string& path, const std::string& cache_dir) {
   const auto atmosphere = spinfin::studies::make_atmosphere(s.atmosphere);
   const auto aero = spinfin::studies::make_aero(s, cache_dir, 0);
   const std::string name = fs::path(path).stem().string();
-  const FlightResult ref = fly_with(s, *aero, *atmosphere, {IntegratorMethod::dopri5, 1e-12, 0.0});
-  const FlightResult check = fly_with(s, *aero, *atmosphere, {IntegratorMethod::bulirsch_stoer, 1e-12, 0.0});
+  // The reference and every setting of the grid name their step cap: the scenario's own is only
+  // how the shipped row is recognised.
+  const FlightResult ref = fly_with(s, *aero, *atmosphere, {IntegratorMethod::dopri5, 1e-12, 0.01});
+  const FlightResult check = fly_with(s, *aero, *atmosphere, {IntegratorMethod::bulirsch_stoer, 1e-12, 0.01});
   const double dt_row = s.config.integrator.output_interval_s;
   const Deviation spread = deviation(check, ref, dt_row);
   std::printf("| %s | reference dopri5 1e-12 | %.3g | %ld | %ld | peak alpha %.6f deg, time in resonance %.3f s, "
               "final spin %.6f Hz, %s | Bulirsch-Stoer 1e-12: %.1e / %.1e / %.1e |\n",
-              name.c_str(), s.config.integrator.max_step_s, ref.steps, ref.rhs_evaluations,
+              name.c_str(), 0.01, ref.steps, ref.rhs_evaluations,
               spinfin::rad_to_deg(ref.summary.peak_alpha), ref.summary.time_in_resonance_s, ref.summary.final_spin_hz,
               spinfin::flight::termination_name(ref.termination), spread.peak_alpha, spread.resonance_rel,
               spread.final_spin);
   std::fflush(stdout);
-  const double scenario_tol = s.config.integrator.rel_tol;
+  const spinfin::flight::IntegratorOptions& shipped_io = s.config.integrator;
   std::vector<Setting> grid;
   for (IntegratorMethod m : spinfin::flight::kIntegratorMethods)
     for (double tol : {1e-6, 1e-7, 1e-8, 1e-9, 1e-10})
-      for (double h : {0.0, 0.05, 0.2}) grid.push_back({m, tol, h});
+      for (double h : {0.01, 0.05, 0.2}) grid.push_back({m, tol, h});
   for (const Setting& g : grid) {
     const FlightResult r = fly_with(s, *aero, *atmosphere, g);
     const Deviation d = deviation(r, ref, dt_row);
-    const bool shipped = g.method == IntegratorMethod::dopri5 && g.tol == scenario_tol && g.max_step_s == 0.0;
+    const bool shipped = g.method == shipped_io.method && g.tol == shipped_io.rel_tol && g.max_step_s == shipped_io.max_step_s;
     std::printf("| %s | %s %.0e%s | %.3g | %ld | %ld | %.1e | %.4f s (%.1e) | %.1e | %s |\n", name.c_str(),
                 spinfin::flight::integrator_method_name(g.method), g.tol, shipped ? " (shipped)" : "",
-                g.max_step_s > 0.0 ? g.max_step_s : s.config.integrator.max_step_s, r.steps, r.rhs_evaluations,
+                g.max_step_s, r.steps, r.rhs_evaluations,
                 d.peak_alpha, d.resonance_s, d.resonance_rel, d.final_spin, d.ok ? "ok" : "**no**");
     std::fflush(stdout);
   }
