@@ -263,9 +263,10 @@ class HermiteDenseOutput {
 };
 
 // The integration of one flight with `stepper` (rows, events, budgets); sets out.rows, steps,
-// termination and message.
-template <class Stepper>
-void integrate(Stepper stepper, const FlightDynamics& dyn, const FlightProgress& progress, FlightResult& out) {
+// termination and message. `settle` is called after each step whose rows are finite.
+template <class Stepper, class Settle>
+void integrate(Stepper stepper, const FlightDynamics& dyn, const FlightProgress& progress, FlightResult& out,
+               Settle&& settle) {
   const FlightConfig& cfg = dyn.config();
   const IntegratorOptions& io = cfg.integrator;
   State x = dyn.initial_state();
@@ -357,6 +358,7 @@ void integrate(Stepper stepper, const FlightDynamics& dyn, const FlightProgress&
           out.rows.push_back(make_row(dyn, xs, t_stop));
       }
       if (!finite_row(out.rows.back())) throw NonFinite{};
+      settle();
       g_old = g_new;
     }
   } catch (const NonFinite&) {
@@ -378,37 +380,49 @@ void integrate(Stepper stepper, const FlightDynamics& dyn, const FlightProgress&
 }  // namespace
 
 FlightResult fly(const FlightConfig& cfg, const AeroModel& aero, const Atmosphere& atmosphere,
-                 const FlightProgress& progress) {
+                 const FlightProgress& progress, const RowSink& sink) {
   FlightResult out;
   const FlightDynamics dyn(cfg, aero, atmosphere);
   const IntegratorOptions& io = cfg.integrator;
+  // The roll equation at p_crit for the lock-in margin (roll_balance.hpp), filled as the rows'
+  // resonance stretches end; the rows it has settled go to the sink.
+  RollBalanceFiller balance(dyn, cfg.resonance.band);
+  std::string balance_error;
+  std::size_t sent = 0;
+  const auto settle = [&](bool complete) {
+    std::size_t final_rows = complete ? out.rows.size() : sent;  // after a balance error: all at the end
+    if (balance_error.empty()) {
+      try {
+        final_rows = balance.fill(out.rows, complete);
+      } catch (const std::exception& e) {
+        balance_error = std::string("roll balance at the critical spin: ") + e.what();
+      }
+    }
+    if (sink && final_rows > sent) sink(std::span<const TrajectoryRow>(out.rows.data() + sent, final_rows - sent));
+    sent = std::max(sent, final_rows);
+  };
+  const auto after_step = [&] { settle(false); };
   switch (io.method) {
     case IntegratorMethod::dopri5:
       integrate(odeint::make_dense_output(io.abs_tol, io.rel_tol, io.max_step_s, odeint::runge_kutta_dopri5<State>()),
-                dyn, progress, out);
+                dyn, progress, out, after_step);
       break;
     case IntegratorMethod::cash_karp54:
       integrate(HermiteDenseOutput(odeint::make_controlled(io.abs_tol, io.rel_tol, io.max_step_s,
                                                            odeint::runge_kutta_cash_karp54<State>())),
-                dyn, progress, out);
+                dyn, progress, out, after_step);
       break;
     case IntegratorMethod::fehlberg78:
       integrate(HermiteDenseOutput(odeint::make_controlled(io.abs_tol, io.rel_tol, io.max_step_s,
                                                            odeint::runge_kutta_fehlberg78<State>())),
-                dyn, progress, out);
+                dyn, progress, out, after_step);
       break;
     case IntegratorMethod::bulirsch_stoer:
       integrate(odeint::bulirsch_stoer_dense_out<State>(io.abs_tol, io.rel_tol, 1.0, 1.0, io.max_step_s), dyn,
-                progress, out);
+                progress, out, after_step);
       break;
   }
-  // The roll equation at p_crit for the lock-in margin, from the rows' states (roll_balance.hpp).
-  std::string balance_error;
-  try {
-    add_roll_balance(dyn, cfg.resonance.band, out.rows);
-  } catch (const std::exception& e) {
-    balance_error = std::string("roll balance at the critical spin: ") + e.what();
-  }
+  settle(true);
   out.final_time_s = out.rows.empty() ? 0.0 : out.rows.back().time_s;
 
   std::vector<ResonanceSample> samples;

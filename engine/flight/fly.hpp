@@ -12,6 +12,7 @@
 // end the flight early with status not_converged and the reason in the message: every flight
 // terminates, and no number it reports is NaN or infinite.
 #include <functional>
+#include <span>
 
 #include "engine/flight/aero_model.hpp"
 #include "engine/flight/atmosphere_model.hpp"
@@ -24,8 +25,13 @@ namespace spinfin::flight {
 // progress (optional): called after every accepted step with the simulated time (e.g. for a
 // periodic line on stderr in a CLI); must be cheap.
 using FlightProgress = std::function<void(double time_s)>;
+// sink (optional): the rows in order, each once, as they become final during the flight (their
+// roll balance filled: a resonance stretch's rows when it ends), so that a caller can write them
+// while the flight goes on; the result still holds them all. Called on fly()'s thread; it must
+// not throw (an exception would end the flight as a model error).
+using RowSink = std::function<void(std::span<const TrajectoryRow> rows)>;
 FlightResult fly(const FlightConfig& config, const AeroModel& aero, const Atmosphere& atmosphere,
-                 const FlightProgress& progress = {});
+                 const FlightProgress& progress = {}, const RowSink& sink = {});
 
 // The step budget of a flight: io.max_steps, or by default 10^6 + 100 max_time_s / max_step_s.
 std::uint64_t step_budget(const IntegratorOptions& io, double max_time_s);

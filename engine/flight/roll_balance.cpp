@@ -81,41 +81,65 @@ State row_state(const TrajectoryRow& row) {
   return x;
 }
 
-void add_roll_balance(const FlightDynamics& dyn, double band, std::vector<TrajectoryRow>& rows,
-                      double interval_s, int orientations) {
+RollBalanceFiller::RollBalanceFiller(const FlightDynamics& dynamics, double band, double interval_s, int orientations)
+    : dynamics_(dynamics), band_(band), interval_s_(interval_s),
+      turns_(orientations < 3 ? std::vector<RollTurn>{} : equal_turns(orientations)) {}
+
+// add_roll_balance's rule, row by row: in an unbroken in-band stretch [a, b] the balance is
+// evaluated at a, at every row at least interval_s after the last evaluated one, and at b, and
+// linear in time between. Whether a row is b is known once the next row is in (or the flight
+// has ended); a row evaluated for the interval is evaluated whatever comes after it, so rows up
+// to the last evaluated one are final while the stretch goes on.
+std::size_t RollBalanceFiller::fill(std::vector<TrajectoryRow>& rows, bool complete) {
   const auto in_band = [&](std::size_t k) {
-    return in_resonance(rows[k].body_rates.x(), rows[k].critical_spin, band);
+    return in_resonance(rows[k].body_rates.x(), rows[k].critical_spin, band_);
   };
-  const std::vector<RollTurn> turns = orientations < 3 ? std::vector<RollTurn>{} : equal_turns(orientations);
   const auto evaluate = [&](std::size_t k) {
-    rows[k].roll_balance = balance(dyn, row_state(rows[k]), rows[k].time_s, rows[k].critical_spin, turns);
+    rows[k].roll_balance = balance(dynamics_, row_state(rows[k]), rows[k].time_s, rows[k].critical_spin, turns_);
   };
-  for (std::size_t a = 0; a < rows.size();) {
-    if (!in_band(a)) {
-      ++a;
+  while (next_ < rows.size()) {
+    const std::size_t k = next_;
+    if (!in_stretch_) {
+      if (in_band(k)) {
+        in_stretch_ = true;
+        evaluate(k);
+        last_ = k;
+      }
+      final_ = next_ = k + 1;
       continue;
     }
-    std::size_t b = a;
-    while (b + 1 < rows.size() && in_band(b + 1)) ++b;
-    std::size_t last = a;
-    evaluate(a);
-    for (std::size_t k = a + 1; k <= b; ++k) {
-      if (rows[k].time_s - rows[last].time_s < interval_s && k != b) continue;
-      evaluate(k);
-      const RollBalance& p = rows[last].roll_balance;
-      const RollBalance& q = rows[k].roll_balance;
-      for (std::size_t j = last + 1; j < k; ++j) {  // linear in time between evaluated rows
-        const double f = (rows[j].time_s - rows[last].time_s) / (rows[k].time_s - rows[last].time_s);
-        RollBalance& r = rows[j].roll_balance;
-        r.evaluated = true;
-        r.drive = p.drive + f * (q.drive - p.drive);
-        r.hold_low = p.hold_low + f * (q.hold_low - p.hold_low);
-        r.hold_high = p.hold_high + f * (q.hold_high - p.hold_high);
-      }
-      last = k;
+    if (!in_band(k)) {  // the stretch ended at k - 1, which was evaluated
+      in_stretch_ = false;
+      continue;
     }
-    a = b + 1;
+    if (rows[k].time_s - rows[last_].time_s < interval_s_) {
+      if (k + 1 == rows.size() && !complete) break;  // is k the stretch's last row? not known yet
+      const bool stretch_end = k + 1 == rows.size() || !in_band(k + 1);
+      if (!stretch_end) {
+        next_ = k + 1;  // interpolated once the next evaluated row is known
+        continue;
+      }
+    }
+    evaluate(k);
+    const RollBalance& p = rows[last_].roll_balance;
+    const RollBalance& q = rows[k].roll_balance;
+    for (std::size_t j = last_ + 1; j < k; ++j) {  // linear in time between evaluated rows
+      const double f = (rows[j].time_s - rows[last_].time_s) / (rows[k].time_s - rows[last_].time_s);
+      RollBalance& r = rows[j].roll_balance;
+      r.evaluated = true;
+      r.drive = p.drive + f * (q.drive - p.drive);
+      r.hold_low = p.hold_low + f * (q.hold_low - p.hold_low);
+      r.hold_high = p.hold_high + f * (q.hold_high - p.hold_high);
+    }
+    last_ = k;
+    final_ = next_ = k + 1;
   }
+  return final_;
+}
+
+void add_roll_balance(const FlightDynamics& dyn, double band, std::vector<TrajectoryRow>& rows, double interval_s,
+                      int orientations) {
+  RollBalanceFiller(dyn, band, interval_s, orientations).fill(rows, true);
 }
 
 }  // namespace spinfin::flight

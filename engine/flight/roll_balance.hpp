@@ -43,6 +43,27 @@ RollBalance roll_balance_at_critical_spin(const FlightDynamics& dynamics, const 
 void add_roll_balance(const FlightDynamics& dynamics, double band, std::vector<TrajectoryRow>& rows,
                       double interval_s = kRollBalanceInterval_s, int orientations = kRollBalanceOrientations);
 
+// add_roll_balance over rows that arrive during the flight: fill(rows, false) fills what the
+// rows so far decide and returns how many rows from the front are final (out of band, or with
+// their roll balance filled: in a resonance stretch that goes on, up to its last evaluated row);
+// fill(rows, true), at the end of the flight, fills the rest. The same evaluations as
+// add_roll_balance, so the same numbers, however the rows arrive.
+class RollBalanceFiller {
+ public:
+  RollBalanceFiller(const FlightDynamics& dynamics, double band, double interval_s = kRollBalanceInterval_s,
+                    int orientations = kRollBalanceOrientations);
+  std::size_t fill(std::vector<TrajectoryRow>& rows, bool complete);
+
+ private:
+  const FlightDynamics& dynamics_;
+  double band_, interval_s_;
+  std::vector<RollTurn> turns_;
+  std::size_t next_ = 0;   // the next row to look at
+  std::size_t final_ = 0;  // rows before it are final
+  std::size_t last_ = 0;   // the stretch's last evaluated row
+  bool in_stretch_ = false;
+};
+
 // The state a trajectory row was sampled from.
 State row_state(const TrajectoryRow& row);
 

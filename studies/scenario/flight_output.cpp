@@ -4,13 +4,14 @@
 #include <cmath>
 #include <optional>
 #include <numbers>
+#include <exception>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include <oneapi/tbb/parallel_pipeline.h>
-#include <oneapi/tbb/task_arena.h>
+#include <oneapi/tbb/flow_graph.h>
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/units.hpp"
@@ -96,53 +97,23 @@ constexpr std::string_view kTrajectoryHeader =
     "entropy_swallowed_fraction,clp_per_rad,cmq_per_rad,roll_drive_at_critical_rad_s2,roll_hold_min_rad_s2,"
     "roll_hold_max_rad_s2\n";
 
-// The CSV handed to `sink` in pieces (the header, then blocks of rows): a 12,000-row flight's
-// 4 MB text is never held whole (its pages cost more system time than its formatting saves,
-// docs/performance.md). The blocks are formatted in parallel in the caller's arena and handed
-// over in order, so the bytes are the same whatever the thread count: formatting and the
-// kernel's copy of the text are most of what a `spinfin fly` does after its flight.
-template <class Sink>
-void stream_trajectory_csv(const flight::FlightResult& r, Sink&& sink) {
-  sink(kTrajectoryHeader);
-  constexpr std::size_t kBlockRows = 192;  // ~64 KB of text
-  struct Block {
-    std::size_t first = 0, end = 0, size = 0;
-    std::unique_ptr<char[]> text;
-  };
-  const std::size_t rows = r.rows.size();
-  std::size_t next = 0;
-  tbb::parallel_pipeline(
-      4 * static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()),
-      tbb::make_filter<void, std::shared_ptr<Block>>(tbb::filter_mode::serial_in_order,
-                                                     [&](tbb::flow_control& fc) {
-                                                       if (next >= rows) {
-                                                         fc.stop();
-                                                         return std::shared_ptr<Block>();
-                                                       }
-                                                       auto b = std::make_shared<Block>();
-                                                       b->first = next;
-                                                       b->end = next = std::min(rows, next + kBlockRows);
-                                                       return b;
-                                                     }) &
-          tbb::make_filter<std::shared_ptr<Block>, std::shared_ptr<Block>>(
-              tbb::filter_mode::parallel,
-              [&](std::shared_ptr<Block> b) {
-                b->text = std::make_unique_for_overwrite<char[]>((b->end - b->first) * kMaxRowChars);
-                char* p = b->text.get();
-                for (std::size_t k = b->first; k < b->end; ++k) p = write_trajectory_row(p, r.rows[k]);
-                b->size = static_cast<std::size_t>(p - b->text.get());
-                return b;
-              }) &
-          tbb::make_filter<std::shared_ptr<Block>, void>(
-              tbb::filter_mode::serial_in_order,
-              [&](std::shared_ptr<Block> b) { sink(std::string_view(b->text.get(), b->size)); }));
+// Rows formatted as one piece of trajectory.csv.
+std::string rows_text(std::span<const flight::TrajectoryRow> rows) {
+  std::string text;
+  auto buffer = std::make_unique_for_overwrite<char[]>(rows.size() * kMaxRowChars);
+  char* p = buffer.get();
+  for (const flight::TrajectoryRow& w : rows) p = write_trajectory_row(p, w);
+  text.assign(buffer.get(), p);
+  return text;
 }
+
+constexpr std::size_t kBlockRows = 192;  // rows per piece: ~64 KB of text
 }  // namespace
 
 std::string trajectory_csv(const flight::FlightResult& r) {
-  std::string out;
-  out.reserve(kTrajectoryHeader.size() + r.rows.size() * 400);  // a table-aero row is ~350 characters
-  stream_trajectory_csv(r, [&out](std::string_view piece) { out += piece; });
+  std::string out(kTrajectoryHeader);
+  const std::span<const flight::TrajectoryRow> rows(r.rows);
+  for (std::size_t k = 0; k < rows.size(); k += kBlockRows) out += rows_text(rows.subspan(k, std::min(kBlockRows, rows.size() - k)));
   return out;
 }
 
@@ -231,13 +202,98 @@ void require_flight_folder(const std::filesystem::path& dir, const FlightScenari
                          "to overwrite it");
 }
 
-// Both files replaced together; the CSV streamed into its temporary file.
+// trajectory.csv in pieces of kBlockRows rows: each piece formatted by a task of the caller's
+// arena as soon as its rows are in (in parallel with the flight and with each other), then put
+// in order (sequencer_node) and written by one serial node, so the bytes are those of
+// trajectory_csv whatever the thread count.
+struct FlightOutputStream::Impl {
+  struct Piece {
+    std::size_t index = 0;
+    std::vector<flight::TrajectoryRow> rows;
+    std::string text;
+    bool last = false;  // after it, the writer flushes the file to disk (fsync) at once
+  };
+  using Message = std::shared_ptr<Piece>;
+
+  explicit Impl(const std::filesystem::path& folder)
+      : dir(folder), csv(folder / "trajectory.csv"),
+        format(graph, tbb::flow::unlimited,
+               [](Message m) {
+                 m->text = rows_text(m->rows);
+                 m->rows = {};
+                 return m;
+               }),
+        order(graph, [](const Message& m) { return m->index; }),
+        write(graph, tbb::flow::serial, [this](const Message& m) {
+          if (!error) {
+            try {
+              csv.write(m->text);
+              if (m->last) csv.finish();  // while finish() builds and writes summary.json
+            } catch (...) {
+              error = std::current_exception();
+            }
+          }
+          return tbb::flow::continue_msg();
+        }) {
+    tbb::flow::make_edge(format, order);
+    tbb::flow::make_edge(order, write);
+    csv.write(kTrajectoryHeader);
+  }
+  ~Impl() {
+    try {
+      graph.wait_for_all();  // no task may outlive the nodes
+    } catch (...) {
+    }
+  }
+  void send(std::size_t count, bool last = false) {
+    auto m = std::make_shared<Piece>();
+    m->index = pieces++;
+    m->last = last;
+    m->rows.assign(pending.begin(), pending.begin() + static_cast<std::ptrdiff_t>(count));
+    pending.erase(pending.begin(), pending.begin() + static_cast<std::ptrdiff_t>(count));
+    format.try_put(std::move(m));
+  }
+
+  std::filesystem::path dir;
+  AtomicFile csv;
+  tbb::flow::graph graph;
+  tbb::flow::function_node<Message, Message> format;
+  tbb::flow::sequencer_node<Message> order;
+  tbb::flow::function_node<Message, tbb::flow::continue_msg> write;
+  std::vector<flight::TrajectoryRow> pending;  // rows not yet in a piece
+  std::size_t pieces = 0;
+  std::exception_ptr error;  // the first failure (a full disk), reported by finish()
+};
+
+FlightOutputStream::FlightOutputStream(const std::filesystem::path& dir) : impl_(std::make_unique<Impl>(dir)) {}
+
+FlightOutputStream::~FlightOutputStream() = default;
+
+void FlightOutputStream::add(std::span<const flight::TrajectoryRow> rows) noexcept {
+  try {
+    impl_->pending.insert(impl_->pending.end(), rows.begin(), rows.end());
+    while (impl_->pending.size() >= kBlockRows) impl_->send(kBlockRows);
+  } catch (...) {
+    if (!impl_->error) impl_->error = std::current_exception();
+  }
+}
+
+void FlightOutputStream::finish(const flight::FlightResult& r, const FlightScenario& s) {
+  impl_->send(impl_->pending.size(), true);  // the rest (perhaps no row), then trajectory.csv's fsync
+  // Both files staged before either replaces its target (write_files_atomically's order).
+  AtomicFile summary(impl_->dir / "summary.json");
+  summary.write(flight_summary_json(r, s).dump(2) + "\n");
+  summary.finish();
+  impl_->graph.wait_for_all();
+  if (impl_->error) std::rethrow_exception(impl_->error);
+  impl_->csv.commit();
+  summary.commit();
+}
+
 void write_flight_outputs(const std::filesystem::path& dir, const flight::FlightResult& r, const FlightScenario& s) {
-  const std::string summary = flight_summary_json(r, s).dump(2) + "\n";
-  write_files_atomically(std::vector<std::pair<std::filesystem::path, FileWriter>>{
-      {dir / "trajectory.csv",
-       [&r](AtomicFile& f) { stream_trajectory_csv(r, [&f](std::string_view piece) { f.write(piece); }); }},
-      {dir / "summary.json", [&summary](AtomicFile& f) { f.write(summary); }}});
+  FlightOutputStream out(dir);
+  out.add(r.rows);
+  out.finish(r, s);
 }
 
 }  // namespace spinfin::studies

@@ -2,7 +2,9 @@
 // Writing one flight: trajectory.csv (angles in degrees, every column named with its unit) and
 // the summary JSON (keys listed in docs/resonance-metrics.md; never NaN).
 #include <filesystem>
+#include <memory>
 #include <ostream>
+#include <span>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -30,5 +32,26 @@ nlohmann::ordered_json flight_summary_json(const flight::FlightResult& r, const 
 // new flight into another scenario's folder unless told to (--force).
 void require_flight_folder(const std::filesystem::path& dir, const FlightScenario& s);
 void write_flight_outputs(const std::filesystem::path& dir, const flight::FlightResult& r, const FlightScenario& s);
+
+// The same files written while the flight runs: fly()'s row sink hands each settled run of rows
+// to add(), which copies them; pieces of rows are formatted by tasks of the caller's arena
+// (beside the flight, and in parallel with each other) and appended to trajectory.csv's
+// temporary file in order, so the bytes are write_flight_outputs' whatever the thread count.
+// finish() writes summary.json and replaces both files together (the first write error, e.g. a
+// full disk, thrown as WriteError there); destroyed unfinished, it leaves the folder as it was.
+// Construct it, add() and finish() inside the arena the formatting should use.
+class FlightOutputStream {
+ public:
+  explicit FlightOutputStream(const std::filesystem::path& dir);
+  ~FlightOutputStream();
+  FlightOutputStream(const FlightOutputStream&) = delete;
+  FlightOutputStream& operator=(const FlightOutputStream&) = delete;
+  void add(std::span<const flight::TrajectoryRow> rows) noexcept;  // errors wait for finish()
+  void finish(const flight::FlightResult& r, const FlightScenario& s);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace spinfin::studies

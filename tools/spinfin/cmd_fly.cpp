@@ -7,7 +7,8 @@
 // --cache-dir (default $XDG_CACHE_HOME/spinfin or ~/.cache/spinfin; each reused while the hash of
 // its inputs matches).
 // A non-empty --out holding another scenario's flight (or no flight) is refused unless --force. Progress on stderr: a line
-// when tables are built and every 2 s of wall time during the trajectory.
+// when tables are built and every 2 s of wall time during the trajectory. trajectory.csv is written
+// while the trajectory runs (studies::FlightOutputStream).
 #include <oneapi/tbb/task_arena.h>
 
 #include <chrono>
@@ -15,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <string>
 
 #include "engine/flight/fly.hpp"
@@ -80,16 +82,24 @@ void register_fly(CLI::App& app) {
     const auto t1 = Clock::now();
     double last = 0.0;
     const double t_end = s.config.stop.max_time_s;
-    const flight::FlightResult r = flight::fly(s.config, *aero, *atmosphere, [&](double t) {
-      const double w = seconds_since(t1);
-      if (w - last < 2.0) return;
-      last = w;
-      std::fprintf(stderr, "spinfin fly: t = %.2f / %.2f s simulated, %.1f s wall\n", t, t_end, w);
-    });
-
-    // trajectory.csv's rows are formatted in parallel (the same bytes on any thread count).
+    // trajectory.csv is formatted and written by the arena's other threads while the flight runs
+    // (FlightOutputStream: the same bytes on any thread count); both files replace the folder's
+    // together at the end.
+    flight::FlightResult r;
     tbb::task_arena arena(o->threads > 0 ? o->threads : tbb::task_arena::automatic);
-    arena.execute([&] { studies::write_flight_outputs(dir, r, s); });
+    arena.execute([&] {
+      studies::FlightOutputStream out(dir);
+      r = flight::fly(
+          s.config, *aero, *atmosphere,
+          [&](double t) {
+            const double w = seconds_since(t1);
+            if (w - last < 2.0) return;
+            last = w;
+            std::fprintf(stderr, "spinfin fly: t = %.2f / %.2f s simulated, %.1f s wall\n", t, t_end, w);
+          },
+          [&out](std::span<const flight::TrajectoryRow> rows) { out.add(rows); });
+      out.finish(r, s);
+    });
     const nlohmann::ordered_json summary = studies::flight_summary_json(r, s);
     print_json(summary);
   });

@@ -13,6 +13,7 @@
 
 #include "engine/core/units.hpp"
 #include "engine/flight/composite_aero.hpp"
+#include "engine/flight/fly.hpp"
 #include "engine/flight/roll_balance.hpp"
 #include "flight_test_support.hpp"
 #include "tests/support/validation.hpp"
@@ -135,6 +136,92 @@ TEST(FlightRollBalance, TurnedRollOrientationIsTheRemainderBitForBit) {
   c.alpha_total = 0.0;  // no cross-flow: the orientation stays 0 whatever the turn
   c.roll_orientation = 0.0;
   EXPECT_EQ(turned_condition(c, 1.0).roll_orientation, 0.0);
+}
+
+// The rule of add_roll_balance written out as the batch it was before the rows were filled as
+// they arrive: in each unbroken in-band stretch, evaluated at its first row, at rows interval_s
+// after the last evaluated one and at its last row; linear in time between.
+void batch_roll_balance(const FlightDynamics& d, double band, std::vector<TrajectoryRow>& rows, double interval_s) {
+  const auto in_band = [&](std::size_t k) { return in_resonance(rows[k].body_rates.x(), rows[k].critical_spin, band); };
+  const auto evaluate = [&](std::size_t k) {
+    rows[k].roll_balance = roll_balance_at_critical_spin(d, row_state(rows[k]), rows[k].time_s, rows[k].critical_spin);
+  };
+  for (std::size_t a = 0; a < rows.size();) {
+    if (!in_band(a)) {
+      ++a;
+      continue;
+    }
+    std::size_t b = a;
+    while (b + 1 < rows.size() && in_band(b + 1)) ++b;
+    std::size_t last = a;
+    evaluate(a);
+    for (std::size_t k = a + 1; k <= b; ++k) {
+      if (rows[k].time_s - rows[last].time_s < interval_s && k != b) continue;
+      evaluate(k);
+      for (std::size_t j = last + 1; j < k; ++j) {
+        const double f = (rows[j].time_s - rows[last].time_s) / (rows[k].time_s - rows[last].time_s);
+        RollBalance& r = rows[j].roll_balance;
+        r = {true, rows[last].roll_balance.drive + f * (rows[k].roll_balance.drive - rows[last].roll_balance.drive),
+             rows[last].roll_balance.hold_low + f * (rows[k].roll_balance.hold_low - rows[last].roll_balance.hold_low),
+             rows[last].roll_balance.hold_high + f * (rows[k].roll_balance.hold_high - rows[last].roll_balance.hold_high)};
+      }
+      last = k;
+    }
+    a = b + 1;
+  }
+}
+
+// RollBalanceFiller fed rows one at a time, in chunks or all at once gives the batch rule's
+// numbers bit for bit, and never calls a row final that a later row changes; the band pattern
+// has stretches at the start and the end, of one row, shorter than the 40 ms interval and long.
+TEST(FlightRollBalance, FilledAsRowsArriveIsTheBatchRule) {
+  FlightConfig c = offset_body(deg_to_rad(6.0), 25.0, deg_to_rad(1.5));
+  c.stop.max_time_s = 2.0;
+  c.integrator.output_interval_s = 0.005;
+  const LinearAero aero(offset_aero());
+  const FlightDynamics d(c, aero, kAir);
+  const FlightResult flown = fly(c, aero, kAir);
+  std::vector<TrajectoryRow> rows = flown.rows;
+  ASSERT_GT(rows.size(), 390u);
+  // In band (critical spin = |p|) or not (2 |p|), stretch by stretch: {length, in band}.
+  const std::vector<std::pair<std::size_t, bool>> pattern = {{3, true}, {4, false}, {1, true}, {2, false}, {5, true},
+                                                            {1, false}, {30, true}, {9, false}, {1000, true}};
+  std::size_t k = 0;
+  for (const auto& [length, band] : pattern)
+    for (std::size_t i = 0; i < length && k < rows.size(); ++i, ++k) {
+      rows[k].critical_spin = (band ? 1.0 : 2.0) * std::abs(rows[k].body_rates.x());
+      rows[k].roll_balance = {};
+    }
+  std::vector<TrajectoryRow> reference = rows;
+  batch_roll_balance(d, 0.1, reference, kRollBalanceInterval_s);
+  const auto same = [](const RollBalance& a, const RollBalance& b) {
+    return a.evaluated == b.evaluated && a.drive == b.drive && a.hold_low == b.hold_low && a.hold_high == b.hold_high;
+  };
+  for (const std::size_t chunk : {std::size_t{1}, std::size_t{2}, std::size_t{7}, std::size_t{50}, rows.size()}) {
+    RollBalanceFiller filler(d, 0.1);
+    std::vector<TrajectoryRow> arriving;
+    std::size_t settled = 0, settled_in_last_stretch = 0;
+    for (std::size_t i = 0; i < rows.size(); i += chunk) {
+      arriving.insert(arriving.end(), rows.begin() + static_cast<std::ptrdiff_t>(i),
+                      rows.begin() + static_cast<std::ptrdiff_t>(std::min(rows.size(), i + chunk)));
+      const std::size_t now = filler.fill(arriving, false);
+      EXPECT_GE(now, settled);
+      settled = now;
+      for (std::size_t j = 0; j < settled; ++j)
+        ASSERT_TRUE(same(arriving[j].roll_balance, reference[j].roll_balance)) << "chunk " << chunk << " row " << j;
+      if (i + chunk < rows.size()) settled_in_last_stretch = std::max(settled_in_last_stretch, settled);
+    }
+    EXPECT_EQ(filler.fill(arriving, true), rows.size());
+    for (std::size_t j = 0; j < rows.size(); ++j)
+      ASSERT_TRUE(same(arriving[j].roll_balance, reference[j].roll_balance)) << "chunk " << chunk << " row " << j;
+    // The last stretch (from row 55 to the end) is handed over while it goes on.
+    if (chunk < rows.size()) {
+      EXPECT_GT(settled_in_last_stretch, 100u) << chunk;
+    }
+  }
+  std::size_t evaluated = 0;
+  for (const TrajectoryRow& r : reference) evaluated += r.roll_balance.evaluated ? 1 : 0;
+  EXPECT_EQ(evaluated, rows.size() - 16);  // every in-band row, none of the 16 outside
 }
 
 // The roll balance's shortcut (FlightDynamics::rolled_angular_acceleration: the snapshot's air

@@ -10,8 +10,6 @@
 #include <string>
 #include <vector>
 
-#include <oneapi/tbb/task_arena.h>
-
 #include "studies/scenario/flight_output.hpp"
 
 namespace spinfin::studies {
@@ -80,14 +78,12 @@ TEST(TrajectoryCsvFormat, CellsArePrintfTenSignificantDigits) {
     EXPECT_EQ(std::count(line.begin(), line.end(), ','), 30) << line;
 }
 
-// The rows are formatted in parallel blocks and written in order: on 1, 2 or 4 threads the text
-// is the same, and it is each row's own line (a row formatted alone) in row order. A row lost,
-// repeated or torn at a block boundary, or a lost last block, fails. (The order itself is the
-// pipeline's serial_in_order writer; an out-of-order writer, tried as a mutation, still passes
-// here because equal blocks finish in the order they start.)
-TEST(TrajectoryCsvFormat, ParallelBlocksAreTheRowsInOrderOnAnyThreadCount) {
+// The text is built in pieces of rows: it is each row's own line (a row formatted alone) in row
+// order. A row lost, repeated or torn at a piece boundary, or a lost last piece, fails. (The
+// file written while the flight runs: tests/studies/scenario/test_flight_output_stream.cpp.)
+TEST(TrajectoryCsvFormat, PiecesAreTheRowsInOrder) {
   flight::FlightResult r;
-  for (int k = 0; k < 1000; ++k) {  // several blocks and a partial last one
+  for (int k = 0; k < 1000; ++k) {  // several pieces and a partial last one
     flight::TrajectoryRow w = awkward_row();
     w.time_s = 0.005 * k;
     w.altitude_m = 80000.0 - 13.7 * k;
@@ -95,21 +91,15 @@ TEST(TrajectoryCsvFormat, ParallelBlocksAreTheRowsInOrderOnAnyThreadCount) {
     w.roll_balance = {k % 3 == 0, 0.1 * k, -1e-3 * k, 2.0};
     r.rows.push_back(w);
   }
-  std::vector<std::string> texts;
-  for (const int threads : {1, 2, 4}) {
-    tbb::task_arena arena(threads);
-    arena.execute([&] { texts.push_back(trajectory_csv(r)); });
-  }
-  EXPECT_EQ(texts[1], texts[0]);
-  EXPECT_EQ(texts[2], texts[0]);
-  std::string expected(texts[0].substr(0, texts[0].find('\n') + 1));  // the header
+  const std::string text = trajectory_csv(r);
+  std::string expected(text.substr(0, text.find('\n') + 1));  // the header
   for (const flight::TrajectoryRow& w : r.rows) {
     flight::FlightResult one;
     one.rows = {w};
     const std::string alone = trajectory_csv(one);
     expected += alone.substr(alone.find('\n') + 1);
   }
-  EXPECT_EQ(texts[0], expected);
+  EXPECT_EQ(text, expected);
 }
 
 }  // namespace
