@@ -40,13 +40,6 @@ void AtomicFile::write_all(std::string_view text) {
     if (n < 0) fail(target_, errno);
     done += static_cast<std::size_t>(n);
   }
-  // Start the disk write of what is there while the caller produces the rest, so that finish()'s
-  // fsync waits only for the tail (a 4 MB trajectory.csv's fsync was 2.3 ms of a `spinfin fly`).
-  // Only a hint: errors are fsync's to report.
-#ifdef SYNC_FILE_RANGE_WRITE
-  if (text.size() >= kBufferBytes) ::sync_file_range(fd_, static_cast<off_t>(written_), static_cast<off_t>(text.size()), SYNC_FILE_RANGE_WRITE);
-#endif
-  written_ += text.size();
 }
 
 void AtomicFile::flush_buffer() {

@@ -5,7 +5,6 @@
 // target holds its earlier contents or the new ones. On failure the temporary file is removed
 // and WriteError says "cannot write PATH: <reason>" (e.g. "No space left on device").
 // A stale NAME.*.tmp left by a killed process is ignored (and never read).
-#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <stdexcept>
@@ -41,7 +40,6 @@ class AtomicFile {
   std::filesystem::path target_, tmp_;
   std::string buffer_;
   int fd_ = -1;
-  std::uint64_t written_ = 0;  // bytes in the file so far
   bool committed_ = false;
 };
 

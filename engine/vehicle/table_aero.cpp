@@ -154,18 +154,29 @@ TableAero::TableAero(const Vehicle& vehicle, std::shared_ptr<const flight::Tabul
   fins_ = table_ ? std::make_unique<flight::TableFinAero<fins::AeroTable>>(*table_, o.fins) : nullptr;
   composite_ = std::make_unique<flight::CompositeAero>(*body_, fins_.get(), o.damping, o.trim);
   if (!table_) return;
+  vehicle_ = vehicle;
+  fin_options_ = fin_model_options(o);
   swallowed_mach_ = table_->grid().mach;
-  for (double m : swallowed_mach_) swallowed_.push_back(vehicle::entropy_swallowed_fraction(vehicle, fin_model_options(o), m));
+  swallowed_.assign(swallowed_mach_.size(), 0.0);
+  swallowed_once_ = std::make_unique<std::once_flag[]>(swallowed_mach_.size());
+}
+
+double TableAero::swallowed_at(std::size_t node) const {
+  std::call_once(swallowed_once_[node], [&] {
+    swallowed_[node] = vehicle::entropy_swallowed_fraction(vehicle_, fin_options_, swallowed_mach_[node]);
+  });
+  return swallowed_[node];
 }
 
 std::optional<double> TableAero::entropy_swallowed_fraction(double mach) const {
-  if (swallowed_.empty()) return std::nullopt;
+  if (swallowed_mach_.empty()) return std::nullopt;
   const std::vector<double>& m = swallowed_mach_;
-  if (mach <= m.front() || m.size() == 1) return swallowed_.front();
-  if (mach >= m.back()) return swallowed_.back();
+  if (mach <= m.front() || m.size() == 1) return swallowed_at(0);
+  if (mach >= m.back()) return swallowed_at(m.size() - 1);
   const std::size_t i = static_cast<std::size_t>(std::upper_bound(m.begin(), m.end(), mach) - m.begin()) - 1;
   const double t = (mach - m[i]) / (m[i + 1] - m[i]);
-  return swallowed_[i] + t * (swallowed_[i + 1] - swallowed_[i]);
+  const double a = swallowed_at(i), b = swallowed_at(i + 1);
+  return a + t * (b - a);
 }
 
 std::unique_ptr<TableAero> table_aero(const Vehicle& vehicle, const TableAeroOptions& o, TableStore* store,

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -101,7 +102,15 @@ class TableAero final : public flight::AeroModel {
   std::shared_ptr<const fins::AeroTable> table_;
   std::unique_ptr<flight::TableFinAero<fins::AeroTable>> fins_;
   std::unique_ptr<flight::CompositeAero> composite_;
-  std::vector<double> swallowed_mach_, swallowed_;  // the fraction at the fin Mach nodes; empty without fins
+  // The fin table's entropy-swallowed fraction at its Mach nodes (empty without fins), each
+  // computed on first use (one Taylor-Maccoll solution, ~0.04 ms: half of a cached table flight's
+  // set-up when computed for all nodes, of which a short flight reads a few). Thread-safe.
+  double swallowed_at(std::size_t node) const;
+  Vehicle vehicle_;
+  FinModelOptions fin_options_;
+  std::vector<double> swallowed_mach_;
+  mutable std::vector<double> swallowed_;
+  std::unique_ptr<std::once_flag[]> swallowed_once_;
   TableFile file_, body_file_;
 };
 

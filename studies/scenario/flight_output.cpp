@@ -237,6 +237,7 @@ struct FlightOutputStream::Impl {
         }) {
     tbb::flow::make_edge(format, order);
     tbb::flow::make_edge(order, write);
+    filling->rows.reserve(kBlockRows);
     csv.write(kTrajectoryHeader);
   }
   ~Impl() {
@@ -245,13 +246,13 @@ struct FlightOutputStream::Impl {
     } catch (...) {
     }
   }
-  void send(std::size_t count, bool last = false) {
-    auto m = std::make_shared<Piece>();
-    m->index = pieces++;
-    m->last = last;
-    m->rows.assign(pending.begin(), pending.begin() + static_cast<std::ptrdiff_t>(count));
-    pending.erase(pending.begin(), pending.begin() + static_cast<std::ptrdiff_t>(count));
-    format.try_put(std::move(m));
+  // The piece being filled goes to the formatter (the last one: perhaps empty, then the fsync).
+  void send(bool last = false) {
+    filling->index = pieces++;
+    filling->last = last;
+    format.try_put(std::move(filling));
+    filling = std::make_shared<Piece>();
+    filling->rows.reserve(kBlockRows);
   }
 
   std::filesystem::path dir;
@@ -260,7 +261,7 @@ struct FlightOutputStream::Impl {
   tbb::flow::function_node<Message, Message> format;
   tbb::flow::sequencer_node<Message> order;
   tbb::flow::function_node<Message, tbb::flow::continue_msg> write;
-  std::vector<flight::TrajectoryRow> pending;  // rows not yet in a piece
+  Message filling = std::make_shared<Piece>();  // rows not yet sent, copied once
   std::size_t pieces = 0;
   std::exception_ptr error;  // the first failure (a full disk), reported by finish()
 };
@@ -271,15 +272,20 @@ FlightOutputStream::~FlightOutputStream() = default;
 
 void FlightOutputStream::add(std::span<const flight::TrajectoryRow> rows) noexcept {
   try {
-    impl_->pending.insert(impl_->pending.end(), rows.begin(), rows.end());
-    while (impl_->pending.size() >= kBlockRows) impl_->send(kBlockRows);
+    while (!rows.empty()) {
+      std::vector<flight::TrajectoryRow>& piece = impl_->filling->rows;
+      const std::size_t take = std::min(rows.size(), kBlockRows - piece.size());
+      piece.insert(piece.end(), rows.begin(), rows.begin() + static_cast<std::ptrdiff_t>(take));
+      rows = rows.subspan(take);
+      if (piece.size() == kBlockRows) impl_->send();
+    }
   } catch (...) {
     if (!impl_->error) impl_->error = std::current_exception();
   }
 }
 
 void FlightOutputStream::finish(const flight::FlightResult& r, const FlightScenario& s) {
-  impl_->send(impl_->pending.size(), true);  // the rest (perhaps no row), then trajectory.csv's fsync
+  impl_->send(true);  // the rest (perhaps no row), then trajectory.csv's fsync
   // Both files staged before either replaces its target (write_files_atomically's order).
   AtomicFile summary(impl_->dir / "summary.json");
   summary.write(flight_summary_json(r, s).dump(2) + "\n");

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <oneapi/tbb/parallel_for.h>
+
 #include "engine/core/units.hpp"
 #include "engine/vehicle/body_table_file.hpp"
 #include "engine/vehicle/table_aero.hpp"
@@ -179,6 +181,25 @@ TEST(TableAero, PrecomputedFinSlopesAreTheDirectLookupsAtEveryMach) {
   }
   EXPECT_GT(spread, 1e-3 * std::abs(first));  // the slopes do vary with Mach: the check has teeth
   EXPECT_LT(flight::fin_static_slopes(fins, 4.0).pitching_slope, 0.0);  // aft fins stabilise
+}
+
+// The entropy-swallowed fraction is computed per fin-table Mach node on first use, possibly by
+// many flights' threads at once: at the nodes it is the direct vehicle::entropy_swallowed_fraction,
+// between them linear, and the same whether asked first in parallel or serially.
+TEST(TableAero, SwallowedFractionsAreTheDirectOnesWhenFirstAskedInParallel) {
+  const Vehicle v = paper_vehicle();
+  TableAeroOptions o = small_tables();
+  o.fin_grid.mach = {2.0, 3.0, 4.5, 6.0, 8.0};
+  const auto parallel = table_aero(v, o, nullptr, 2), serial = table_aero(v, o, nullptr, 2);
+  std::vector<double> machs;
+  for (int k = 0; k < 64; ++k) machs.push_back(1.5 + 0.11 * k);
+  std::vector<double> got(machs.size());
+  tbb::parallel_for(std::size_t{0}, machs.size(), [&](std::size_t k) { got[k] = *parallel->entropy_swallowed_fraction(machs[k]); });
+  FinModelOptions fm;  // the fin model of these options (table_aero.cpp: their Reynolds number)
+  fm.reynolds_per_metre = o.reynolds_per_metre;
+  for (std::size_t k = 0; k < machs.size(); ++k) EXPECT_EQ(got[k], *serial->entropy_swallowed_fraction(machs[k])) << machs[k];
+  for (const double node : o.fin_grid.mach)
+    EXPECT_EQ(*parallel->entropy_swallowed_fraction(node), vehicle::entropy_swallowed_fraction(v, fm, node)) << node;
 }
 
 // The roll balance's sweep (AeroModel::turned_coefficients): the table model evaluates the body
