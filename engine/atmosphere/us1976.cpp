@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace spinfin::atmosphere {
 namespace {
@@ -78,26 +79,37 @@ std::string shortest(double x) {
 
 }  // namespace
 
-State us1976(double altitude_m) {
+namespace {
+
+void require_in_range(double altitude_m) {
   // Written so that NaN fails the test too.
   if (!(altitude_m >= kUs1976MinAltitude && altitude_m <= kUs1976MaxAltitude))
     throw std::out_of_range("US Standard Atmosphere 1976: altitude " + shortest(altitude_m) +
                             " m is outside the valid range [0, 86000] m (geometric)");
-  const LayerBases& b = layer_bases();
-  // H(86000 m) = 84852.046 m', 5 cm above the tabulated top base 84852 m' (the standard's
-  // "86 km" is a rounded equivalence); the top layer's formula covers that sliver.
-  const double h = geopotential_altitude(altitude_m);
+}
+
+// The layer of geopotential altitude h (a base belongs to the layer below it) and T_M there.
+// H(86000 m) = 84852.046 m', 5 cm above the tabulated top base 84852 m' (the standard's "86 km"
+// is a rounded equivalence); the top layer's formula covers that sliver.
+int layer_of(double h) {
   int i = 0;
   while (i < kLayers - 1 && h > kBaseAltitude[i + 1]) ++i;
-  const double dh = h - kBaseAltitude[i];
-  const double t_base = b.temperature[i];
-  double t_molecular = t_base, pressure = 0.0;
-  if (kLapseRate[i] == 0.0) {
-    pressure = b.pressure[i] * std::exp(-kHydrostatic * dh / t_base);  // eq. 33b
-  } else {
-    t_molecular = t_base + kLapseRate[i] * dh;
-    pressure = b.pressure[i] * std::pow(t_base / t_molecular, b.exponent[i]);  // eq. 33a
-  }
+  return i;
+}
+double molecular_temperature(int layer, double h) {
+  return layer_bases().temperature[layer] + kLapseRate[layer] * (h - kBaseAltitude[layer]);
+}
+
+// Eqs. 33a / 33b.
+double exact_pressure(int layer, double h, double t_molecular) {
+  const LayerBases& b = layer_bases();
+  const double dh = h - kBaseAltitude[layer];
+  if (kLapseRate[layer] == 0.0) return b.pressure[layer] * std::exp(-kHydrostatic * dh / b.temperature[layer]);
+  return b.pressure[layer] * std::pow(b.temperature[layer] / t_molecular, b.exponent[layer]);
+}
+
+// Everything but the pressure follows from T_M (and M/M0 above 80 km): eqs. 42, 50, 21, 51.
+State state_at(double altitude_m, double t_molecular, double pressure) {
   State s;
   s.pressure = pressure;
   s.density = pressure * kUs1976MolarMass0 / (kUs1976GasConstant * t_molecular);         // eq. 42
@@ -106,6 +118,52 @@ State us1976(double altitude_m) {
   s.viscosity = kSutherlandBeta * s.temperature * std::sqrt(s.temperature) /
                 (s.temperature + kSutherlandS);  // eq. 51
   return s;
+}
+
+// Pressure and its geopotential slope dp/dH = -p g0 M0 / (R* T_M) (the hydrostatic equation)
+// at nodes kPressureStep apart from sea level to past the top; every layer base is a node.
+constexpr double kPressureStep = 25.0;  // m'
+struct PressureTable {
+  std::vector<double> pressure, slope;
+};
+const PressureTable& pressure_table() {
+  static const PressureTable table = [] {
+    PressureTable t;
+    const int n = static_cast<int>(std::ceil(geopotential_altitude(kUs1976MaxAltitude) / kPressureStep)) + 2;
+    for (int j = 0; j < n; ++j) {
+      const double h = kPressureStep * j;
+      const int layer = layer_of(h);
+      const double tm = molecular_temperature(layer, h);
+      const double p = exact_pressure(layer, h, tm);
+      t.pressure.push_back(p);
+      t.slope.push_back(-p * kHydrostatic / tm);
+    }
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace
+
+State us1976(double altitude_m) {
+  require_in_range(altitude_m);
+  const double h = geopotential_altitude(altitude_m);
+  const int layer = layer_of(h);
+  const double tm = molecular_temperature(layer, h);
+  return state_at(altitude_m, tm, exact_pressure(layer, h, tm));
+}
+
+State us1976_tabulated(double altitude_m) {
+  require_in_range(altitude_m);
+  const double h = geopotential_altitude(altitude_m);
+  const int layer = layer_of(h);
+  const double tm = molecular_temperature(layer, h);
+  const PressureTable& t = pressure_table();
+  const std::size_t j = std::min(static_cast<std::size_t>(h / kPressureStep), t.pressure.size() - 2);
+  const double u = h / kPressureStep - static_cast<double>(j), u2 = u * u, u3 = u2 * u;
+  const double pressure = (2 * u3 - 3 * u2 + 1) * t.pressure[j] + (u3 - 2 * u2 + u) * kPressureStep * t.slope[j] +
+                          (-2 * u3 + 3 * u2) * t.pressure[j + 1] + (u3 - u2) * kPressureStep * t.slope[j + 1];
+  return state_at(altitude_m, tm, pressure);
 }
 
 }  // namespace spinfin::atmosphere

@@ -5,7 +5,7 @@
 // Valid range: geometric altitude 0 <= z <= 86000 m. Outside it (or NaN) us1976() throws
 // std::out_of_range naming the value and the range; no extrapolation, no silent NaN.
 //
-// Cost: no allocation, no iteration; one pow/exp, one sqrt and a few divisions per call
+// Cost: no allocation, no iteration; one pow/exp (us1976_tabulated: a table), one sqrt and a few divisions per call
 // (see BM_Atmosphere in tools/bench/bench_atmosphere.cpp). Safe to call from a 6-DOF RHS and
 // from several threads at once (the only shared data are constants built once).
 #include <stdexcept>
@@ -46,6 +46,13 @@ struct State {
 // out M/M0 there), so our kinetic T is below the printed value there by up to 0.036 %.
 // Throws std::out_of_range outside [0, 86000] m.
 State us1976(double altitude_m);
+
+// us1976 with the pressure of eqs. 33a/33b from a cubic Hermite table in geopotential altitude
+// (nodes 25 m' apart, every layer base a node, slopes from the hydrostatic equation dp/dH =
+// -p g0 M0 / (R* T_M)): no pow or exp per call, for the flight's right-hand side. Pressure and
+// density within 1e-11 (relative) of us1976, the rest the same bits
+// (tests/engine/atmosphere/test_us1976.cpp). The same range and errors.
+State us1976_tabulated(double altitude_m);
 
 // Geopotential altitude H (m') of geometric altitude z (m): H = r0 z / (r0 + z) (eq. 18).
 constexpr double geopotential_altitude(double geometric_m) {

@@ -28,7 +28,7 @@ AtmosphereSample Us1976Atmosphere::sample(double altitude_m) const {
     const double e = std::exp(-(altitude_m - atmosphere::kUs1976MaxAltitude) / scale_height_);
     return {top_.density_kg_m3 * e, top_.pressure_Pa * e, top_.speed_of_sound_m_s, top_.viscosity_Pa_s};
   }
-  return from(atmosphere::us1976(std::max(altitude_m, atmosphere::kUs1976MinAltitude)));
+  return from(atmosphere::us1976_tabulated(std::max(altitude_m, atmosphere::kUs1976MinAltitude)));
 }
 
 }  // namespace spinfin::flight

@@ -1,7 +1,8 @@
 #pragma once
 // US Standard Atmosphere 1976 (engine/atmosphere/us1976.hpp) as a flight Atmosphere, extended
 // to the whole trajectory:
-//  * 0 .. 86 km: the standard itself.
+//  * 0 .. 86 km: the standard itself, its pressure from the Hermite table of
+//    atmosphere::us1976_tabulated (within 1e-11 of eqs. 33a/33b; no pow per right-hand side).
 //  * above 86 km: isothermal continuation of the 86 km state, p and rho ~ exp(-(z - 86 km) / H),
 //    H = R* T_M(86 km) / (M0 g(86 km)) = 5.63 km; speed of sound held. At 100 km this gives
 //    rho = 5.8e-7 kg/m3 against the standard's 5.60e-7 (Table I): +3%, where q is ~1e-4 of its

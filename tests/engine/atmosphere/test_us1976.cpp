@@ -17,7 +17,9 @@
 // out M/M0 there); at 86 km it is the kinetic T of the upper-atmosphere model.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <limits>
 #include <string>
 
@@ -232,6 +234,41 @@ TEST(Us1976, OutsideTheRangeThrowsNamingValueAndRange) {
     EXPECT_NE(what.find("90000"), std::string::npos) << what;
     EXPECT_NE(what.find("[0, 86000]"), std::string::npos) << what;
   }
+}
+
+}  // namespace
+}  // namespace spinfin::atmosphere
+
+namespace spinfin::atmosphere {
+namespace {
+
+// us1976_tabulated (the flight's atmosphere: pressure from a Hermite table) against us1976 (the
+// standard's formulas, the second method): pressure and density within 1e-11 relative over the
+// whole range, densest around the layer bases (nodes) and between nodes; speed of sound,
+// temperature and viscosity the same bits; the same range check. A table without the
+// hydrostatic slopes (linear between 25 m' nodes) would be off by ~1e-6, a node off by one
+// by ~3e-3.
+TEST(Us1976, TabulatedPressureIsTheStandardsToOnePartIn1e11) {
+  std::vector<double> z;
+  for (int k = 0; k <= 86000; k += 7) z.push_back(k + 0.37 * (k % 5));
+  for (const double h : {11000.0, 20000.0, 32000.0, 47000.0, 51000.0, 71000.0, 84852.0})
+    for (const double d : {-1e-3, 0.0, 1e-3, 12.5})
+      z.push_back(std::min(86000.0, kUs1976EarthRadius * (h + d) / (kUs1976EarthRadius - (h + d))));
+  z.push_back(0.0);
+  z.push_back(86000.0);
+  double worst_p = 0.0, worst_rho = 0.0;
+  for (const double x : z) {
+    const State a = us1976(x), b = us1976_tabulated(x);
+    worst_p = std::max(worst_p, std::abs(b.pressure / a.pressure - 1.0));
+    worst_rho = std::max(worst_rho, std::abs(b.density / a.density - 1.0));
+    ASSERT_EQ(b.speed_of_sound, a.speed_of_sound) << x;
+    ASSERT_EQ(b.temperature, a.temperature) << x;
+    ASSERT_EQ(b.viscosity, a.viscosity) << x;
+  }
+  EXPECT_LT(worst_p, 1e-11);
+  EXPECT_LT(worst_rho, 1e-11);
+  EXPECT_THROW(us1976_tabulated(86000.5), std::out_of_range);
+  EXPECT_THROW(us1976_tabulated(-1.0), std::out_of_range);
 }
 
 }  // namespace

@@ -11,10 +11,13 @@ namespace {
 
 TEST(FlightUs1976Atmosphere, StandardInsideExtensionOutside) {
   const Us1976Atmosphere air;
-  // Inside 0..86 km it is the engine's US 1976 exactly.
-  const atmosphere::State s = atmosphere::us1976(30000.0);
-  EXPECT_DOUBLE_EQ(air.sample(30000.0).density_kg_m3, s.density);
-  EXPECT_DOUBLE_EQ(air.sample(30000.0).speed_of_sound_m_s, s.speed_of_sound);
+  // Inside 0..86 km it is the engine's US 1976 with the tabulated pressure: those bits, and the
+  // standard's formulas to 1e-11 (tests/engine/atmosphere/test_us1976.cpp).
+  const atmosphere::State t = atmosphere::us1976_tabulated(30000.0), s = atmosphere::us1976(30000.0);
+  EXPECT_EQ(air.sample(30000.0).density_kg_m3, t.density);
+  EXPECT_EQ(air.sample(30000.0).pressure_Pa, t.pressure);
+  EXPECT_NEAR(air.sample(30000.0).density_kg_m3, s.density, 1e-11 * s.density);
+  EXPECT_EQ(air.sample(30000.0).speed_of_sound_m_s, s.speed_of_sound);
   // Continuous at the top (86 km) and below ground (sea level held).
   EXPECT_NEAR(air.sample(86000.0 + 1e-6).density_kg_m3 / air.sample(86000.0).density_kg_m3, 1.0,
               1e-9);
