@@ -10,3 +10,10 @@ if(SPINFIN_STUDIES_SOURCES)
 else()
   target_link_libraries(spinfin_studies INTERFACE spinfin_engine nlohmann_json::nlohmann_json TBB::tbb NLopt::nlopt)
 endif()
+# oneTBB 2021.8's flow graph (trajectory.csv written during the flight) frees a finished task by
+# running its base-class destructor and then downcasting the pointer for the deallocation
+# (graph_task::destruct_and_deallocate in detail/_flow_graph_impl.h): UBSan's vptr check reports
+# that inside TBB's header. Only that check is off, and only for this file.
+if(SPINFIN_SANITIZE AND SPINFIN_STUDIES_SOURCES)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/scenario/flight_output.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()

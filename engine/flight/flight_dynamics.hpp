@@ -53,12 +53,13 @@ class FlightDynamics {
   // dw/dt of the state x of `s` = snapshot(x) turned by `angle` about the body x axis
   // (rolled_about_body_axis, roll_balance.hpp): the turn changes neither the position, the air
   // data, the speed nor the total incidence, only the roll orientation (phi + angle) and the
-  // body components of the rates, so only the aerodynamics is evaluated again (the roll balance
-  // turns each state 36 times). Equal to angular_acceleration(rolled_about_body_axis(x, angle))
-  // up to rounding (tests/engine/flight/test_roll_balance.cpp).
+  // body components of the rates, so only the aerodynamics is evaluated again. Equal to
+  // angular_acceleration(rolled_about_body_axis(x, angle)) up to rounding
+  // (tests/engine/flight/test_roll_balance.cpp).
   Eigen::Vector3d rolled_angular_acceleration(const Snapshot& s, double angle) const;
   // out[k] = rolled_angular_acceleration(s, turns[k].angle) up to rounding, from one
-  // AeroModel::turned_coefficients sweep (which shares what the turn does not change).
+  // AeroModel::turned_coefficients sweep (which shares what the turn does not change): what the
+  // roll balance uses, turning each state it evaluates 36 times.
   void rolled_angular_accelerations(const Snapshot& s, std::span<const RollTurn> turns,
                                     std::span<Eigen::Vector3d> out) const;
   void operator()(const State& x, State& dxdt, double t) const { rhs(x, dxdt, t); }

@@ -398,8 +398,10 @@ FlightResult fly(const FlightConfig& cfg, const AeroModel& aero, const Atmospher
         balance_error = std::string("roll balance at the critical spin: ") + e.what();
       }
     }
-    if (sink && final_rows > sent) sink(std::span<const TrajectoryRow>(out.rows.data() + sent, final_rows - sent));
-    sent = std::max(sent, final_rows);
+    if (final_rows <= sent) return;
+    const std::span<const TrajectoryRow> settled(out.rows.data() + sent, final_rows - sent);
+    sent = final_rows;  // before the call: rows are handed over once even if the sink throws
+    if (sink) sink(settled);
   };
   const auto after_step = [&] { settle(false); };
   switch (io.method) {

@@ -28,7 +28,8 @@ using FlightProgress = std::function<void(double time_s)>;
 // sink (optional): the rows in order, each once, as they become final during the flight (their
 // roll balance filled: a resonance stretch's rows when it ends), so that a caller can write them
 // while the flight goes on; the result still holds them all. Called on fly()'s thread; it must
-// not throw (an exception would end the flight as a model error).
+// not throw (an exception during the integration ends the flight as a model error, one at its
+// end leaves fly()).
 using RowSink = std::function<void(std::span<const TrajectoryRow> rows)>;
 FlightResult fly(const FlightConfig& config, const AeroModel& aero, const Atmosphere& atmosphere,
                  const FlightProgress& progress = {}, const RowSink& sink = {});

@@ -85,7 +85,7 @@ RollBalanceFiller::RollBalanceFiller(const FlightDynamics& dynamics, double band
     : dynamics_(dynamics), band_(band), interval_s_(interval_s),
       turns_(orientations < 3 ? std::vector<RollTurn>{} : equal_turns(orientations)) {}
 
-// add_roll_balance's rule, row by row: in an unbroken in-band stretch [a, b] the balance is
+// Row by row: in an unbroken in-band stretch [a, b] the balance is
 // evaluated at a, at every row at least interval_s after the last evaluated one, and at b, and
 // linear in time between. Whether a row is b is known once the next row is in (or the flight
 // has ended); a row evaluated for the interval is evaluated whatever comes after it, so rows up
@@ -135,11 +135,6 @@ std::size_t RollBalanceFiller::fill(std::vector<TrajectoryRow>& rows, bool compl
     final_ = next_ = k + 1;
   }
   return final_;
-}
-
-void add_roll_balance(const FlightDynamics& dyn, double band, std::vector<TrajectoryRow>& rows, double interval_s,
-                      int orientations) {
-  RollBalanceFiller(dyn, band, interval_s, orientations).fill(rows, true);
 }
 
 }  // namespace spinfin::flight

@@ -37,17 +37,13 @@ RollBalance roll_balance_at_critical_spin(const FlightDynamics& dynamics, const 
                                           int orientations = kRollBalanceOrientations);
 
 // Fills TrajectoryRow::roll_balance of the rows in the resonance band (| |p| / p_crit - 1 | <
-// band) from the state each row holds. In each unbroken in-band stretch it is evaluated at the
-// first and last rows and at rows `interval_s` apart between, and interpolated linearly in time
-// in between (the balance follows the flight condition and alpha, slow beside the sampling).
-void add_roll_balance(const FlightDynamics& dynamics, double band, std::vector<TrajectoryRow>& rows,
-                      double interval_s = kRollBalanceInterval_s, int orientations = kRollBalanceOrientations);
-
-// add_roll_balance over rows that arrive during the flight: fill(rows, false) fills what the
-// rows so far decide and returns how many rows from the front are final (out of band, or with
-// their roll balance filled: in a resonance stretch that goes on, up to its last evaluated row);
-// fill(rows, true), at the end of the flight, fills the rest. The same evaluations as
-// add_roll_balance, so the same numbers, however the rows arrive.
+// band) from the state each row holds, as the rows arrive during the flight. In each unbroken
+// in-band stretch it is evaluated at the first and last rows and at rows `interval_s` apart
+// between, and interpolated linearly in time in between (the balance follows the flight
+// condition and alpha, slow beside the sampling). fill(rows, false) fills what the rows so far
+// decide and returns how many rows from the front are final (out of band, or with their roll
+// balance filled: in a stretch that goes on, up to its last evaluated row); fill(rows, true), at
+// the end of the flight, fills the rest. The same numbers however the rows arrive.
 class RollBalanceFiller {
  public:
   RollBalanceFiller(const FlightDynamics& dynamics, double band, double interval_s = kRollBalanceInterval_s,

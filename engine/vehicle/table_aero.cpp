@@ -159,6 +159,8 @@ TableAero::TableAero(const Vehicle& vehicle, std::shared_ptr<const flight::Tabul
   swallowed_mach_ = table_->grid().mach;
   swallowed_.assign(swallowed_mach_.size(), 0.0);
   swallowed_once_ = std::make_unique<std::once_flag[]>(swallowed_mach_.size());
+  // The lowest node now: inputs the entropy layer refuses are refused here, before any flight.
+  if (!swallowed_mach_.empty()) (void)swallowed_at(0);
 }
 
 double TableAero::swallowed_at(std::size_t node) const {

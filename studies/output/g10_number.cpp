@@ -9,6 +9,8 @@
 
 namespace spinfin::studies {
 
+static_assert(std::endian::native == std::endian::little, "write_g10 reads eight digit characters as one little-endian word");
+
 namespace {
 
 char* write_g10_slow(char* p, double x) {

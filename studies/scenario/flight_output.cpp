@@ -5,6 +5,7 @@
 #include <optional>
 #include <numbers>
 #include <exception>
+#include <utility>
 #include <memory>
 #include <span>
 #include <string>
@@ -96,6 +97,8 @@ constexpr std::string_view kTrajectoryHeader =
     "pitch_frequency_hz,reynolds_per_m,"
     "entropy_swallowed_fraction,clp_per_rad,cmq_per_rad,roll_drive_at_critical_rad_s2,roll_hold_min_rad_s2,"
     "roll_hold_max_rad_s2\n";
+// write_trajectory_row's room (kMaxRowChars) is for 31 columns: 30 numbers and the status.
+static_assert(std::ranges::count(kTrajectoryHeader, ',') == 30, "a column more needs kMaxRowChars and the row writer");
 
 // Rows formatted as one piece of trajectory.csv.
 std::string rows_text(std::span<const flight::TrajectoryRow> rows) {
@@ -246,13 +249,15 @@ struct FlightOutputStream::Impl {
     } catch (...) {
     }
   }
-  // The piece being filled goes to the formatter (the last one: perhaps empty, then the fsync).
+  // The piece being filled goes to the formatter (the last one: perhaps empty, then the fsync);
+  // its successor is made first, so a failed allocation leaves a piece to fill.
   void send(bool last = false) {
-    filling->index = pieces++;
-    filling->last = last;
-    format.try_put(std::move(filling));
-    filling = std::make_shared<Piece>();
-    filling->rows.reserve(kBlockRows);
+    Message next = std::make_shared<Piece>();
+    next->rows.reserve(kBlockRows);
+    const Message full = std::exchange(filling, std::move(next));
+    full->index = pieces++;
+    full->last = last;
+    format.try_put(full);
   }
 
   std::filesystem::path dir;
@@ -263,7 +268,9 @@ struct FlightOutputStream::Impl {
   tbb::flow::function_node<Message, tbb::flow::continue_msg> write;
   Message filling = std::make_shared<Piece>();  // rows not yet sent, copied once
   std::size_t pieces = 0;
-  std::exception_ptr error;  // the first failure (a full disk), reported by finish()
+  // The first failure, reported by finish(): of the writer node (a full disk) and of add() on
+  // the flight's thread (an allocation), each written by one thread only.
+  std::exception_ptr error, add_error;
 };
 
 FlightOutputStream::FlightOutputStream(const std::filesystem::path& dir) : impl_(std::make_unique<Impl>(dir)) {}
@@ -280,20 +287,23 @@ void FlightOutputStream::add(std::span<const flight::TrajectoryRow> rows) noexce
       if (piece.size() == kBlockRows) impl_->send();
     }
   } catch (...) {
-    if (!impl_->error) impl_->error = std::current_exception();
+    if (!impl_->add_error) impl_->add_error = std::current_exception();
   }
 }
 
-void FlightOutputStream::finish(const flight::FlightResult& r, const FlightScenario& s) {
+nlohmann::ordered_json FlightOutputStream::finish(const flight::FlightResult& r, const FlightScenario& s) {
+  if (impl_->add_error) std::rethrow_exception(impl_->add_error);
   impl_->send(true);  // the rest (perhaps no row), then trajectory.csv's fsync
   // Both files staged before either replaces its target (write_files_atomically's order).
+  nlohmann::ordered_json summary_json = flight_summary_json(r, s);
   AtomicFile summary(impl_->dir / "summary.json");
-  summary.write(flight_summary_json(r, s).dump(2) + "\n");
+  summary.write(summary_json.dump(2) + "\n");
   summary.finish();
   impl_->graph.wait_for_all();
   if (impl_->error) std::rethrow_exception(impl_->error);
   impl_->csv.commit();
   summary.commit();
+  return summary_json;
 }
 
 void write_flight_outputs(const std::filesystem::path& dir, const flight::FlightResult& r, const FlightScenario& s) {

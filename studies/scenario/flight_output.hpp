@@ -37,9 +37,11 @@ void write_flight_outputs(const std::filesystem::path& dir, const flight::Flight
 // to add(), which copies them; pieces of rows are formatted by tasks of the caller's arena
 // (beside the flight, and in parallel with each other) and appended to trajectory.csv's
 // temporary file in order, so the bytes are write_flight_outputs' whatever the thread count.
-// finish() writes summary.json and replaces both files together (the first write error, e.g. a
-// full disk, thrown as WriteError there); destroyed unfinished, it leaves the folder as it was.
-// Construct it, add() and finish() inside the arena the formatting should use.
+// The constructor opens trajectory.csv's temporary file (WriteError if it cannot, before any
+// flight); finish() writes summary.json, replaces both files together and returns the summary
+// written (the first write error, e.g. a full disk, thrown as WriteError there); destroyed
+// unfinished, it leaves the folder as it was. Construct it, add() and finish() inside the arena
+// the formatting should use.
 class FlightOutputStream {
  public:
   explicit FlightOutputStream(const std::filesystem::path& dir);
@@ -47,7 +49,7 @@ class FlightOutputStream {
   FlightOutputStream(const FlightOutputStream&) = delete;
   FlightOutputStream& operator=(const FlightOutputStream&) = delete;
   void add(std::span<const flight::TrajectoryRow> rows) noexcept;  // errors wait for finish()
-  void finish(const flight::FlightResult& r, const FlightScenario& s);
+  nlohmann::ordered_json finish(const flight::FlightResult& r, const FlightScenario& s);
 
  private:
   struct Impl;

@@ -86,6 +86,7 @@ void register_fly(CLI::App& app) {
     // (FlightOutputStream: the same bytes on any thread count); both files replace the folder's
     // together at the end.
     flight::FlightResult r;
+    nlohmann::ordered_json summary;
     tbb::task_arena arena(o->threads > 0 ? o->threads : tbb::task_arena::automatic);
     arena.execute([&] {
       studies::FlightOutputStream out(dir);
@@ -98,9 +99,8 @@ void register_fly(CLI::App& app) {
             std::fprintf(stderr, "spinfin fly: t = %.2f / %.2f s simulated, %.1f s wall\n", t, t_end, w);
           },
           [&out](std::span<const flight::TrajectoryRow> rows) { out.add(rows); });
-      out.finish(r, s);
+      summary = out.finish(r, s);
     });
-    const nlohmann::ordered_json summary = studies::flight_summary_json(r, s);
     print_json(summary);
   });
 }

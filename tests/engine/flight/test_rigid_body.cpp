@@ -131,7 +131,7 @@ TEST(FlightRigidBody, RowsBetweenLongFehlbergStepsFollowTheSymmetricTop) {
     worst = std::max(worst, std::abs(row.body_rates.y() - q0 * std::cos(lambda * t)));
     worst = std::max(worst, std::abs(row.body_rates.z() + q0 * std::sin(lambda * t)));
   }
-  EXPECT_VALIDATED(worst, 0.0, 1e-8, "symmetric top, Fehlberg 7(8) rows between 0.2 s steps: max body-rate error, rad/s",
+  EXPECT_VALIDATED(worst, 0.0, 1e-8, "symmetric top, Fehlberg 7(8) rows between its ~22 ms steps: max body-rate error, rad/s",
                    "Euler's equations, body-frame precession (It - Ix)/It p (Goldstein 5.6)");
 }
 

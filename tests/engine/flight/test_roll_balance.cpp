@@ -138,8 +138,8 @@ TEST(FlightRollBalance, TurnedRollOrientationIsTheRemainderBitForBit) {
   EXPECT_EQ(turned_condition(c, 1.0).roll_orientation, 0.0);
 }
 
-// The rule of add_roll_balance written out as the batch it was before the rows were filled as
-// they arrive: in each unbroken in-band stretch, evaluated at its first row, at rows interval_s
+// The roll balance's rule written out as the batch (add_roll_balance) it was before the rows
+// were filled as they arrive: in each unbroken in-band stretch, evaluated at its first row, at rows interval_s
 // after the last evaluated one and at its last row; linear in time between.
 void batch_roll_balance(const FlightDynamics& d, double band, std::vector<TrajectoryRow>& rows, double interval_s) {
   const auto in_band = [&](std::size_t k) { return in_resonance(rows[k].body_rates.x(), rows[k].critical_spin, band); };

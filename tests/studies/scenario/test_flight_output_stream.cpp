@@ -47,7 +47,7 @@ TEST(FlightRowSink, EveryRowOnceInOrderSoonAfterItIsSampled) {
       [&](std::span<const flight::TrajectoryRow> rows) {
         ++calls;
         if (rows.back().roll_balance.evaluated) ++calls_in_band;
-        worst_lag = std::max(worst_lag, now - rows.back().time_s);
+        worst_lag = std::max(worst_lag, now - rows.front().time_s);  // the row that waited longest
         sunk.insert(sunk.end(), rows.begin(), rows.end());
       });
   ASSERT_TRUE(r.summary.lock_in);
@@ -92,11 +92,13 @@ TEST(FlightOutputStream, UnfinishedLeavesTheFolderAsItWas) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("spinfin_output_unfinished_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  {
+  const std::vector<flight::TrajectoryRow> rows(1000);  // five pieces, formatted while it is destroyed
+  tbb::task_arena arena(2);
+  arena.execute([&] {
     FlightOutputStream out(dir);
-    flight::TrajectoryRow row;
-    out.add(std::span<const flight::TrajectoryRow>(&row, 1));
-  }  // e.g. the flight threw: no trajectory.csv, no temporary file
+    for (std::size_t k = 0; k < rows.size(); k += 100)
+      out.add(std::span<const flight::TrajectoryRow>(rows).subspan(k, 100));
+  });  // e.g. the flight threw: no trajectory.csv, no temporary file
   EXPECT_TRUE(std::filesystem::is_empty(dir));
   std::filesystem::remove_all(dir);
 }
