@@ -74,20 +74,14 @@ void AtomicFile::commit() {
   committed_ = true;
 }
 
-void write_files_atomically(const std::vector<std::pair<fs::path, FileWriter>>& files) {
+void write_files_atomically(const std::vector<std::pair<fs::path, std::string>>& files) {
   std::vector<std::unique_ptr<AtomicFile>> staged;
-  for (const auto& [path, writer] : files) {
+  for (const auto& [path, text] : files) {
     staged.push_back(std::make_unique<AtomicFile>(path));
-    writer(*staged.back());
+    staged.back()->write(text);
     staged.back()->finish();
   }
   for (auto& f : staged) f->commit();
-}
-
-void write_files_atomically(const std::vector<std::pair<fs::path, std::string>>& files) {
-  std::vector<std::pair<fs::path, FileWriter>> writers;
-  for (const auto& [path, text] : files) writers.emplace_back(path, [&text](AtomicFile& f) { f.write(text); });
-  write_files_atomically(writers);
 }
 
 void write_file_atomically(const fs::path& path, std::string_view text) {

@@ -6,7 +6,6 @@
 // and WriteError says "cannot write PATH: <reason>" (e.g. "No space left on device").
 // A stale NAME.*.tmp left by a killed process is ignored (and never read).
 #include <filesystem>
-#include <functional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -48,9 +47,6 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
 // Several files replaced together: every one is written and checked before the first rename, so
 // a write error leaves all of them as they were.
 void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
-// The same with each file's contents streamed by its writer (e.g. a large CSV in pieces).
-using FileWriter = std::function<void(AtomicFile&)>;
-void write_files_atomically(const std::vector<std::pair<std::filesystem::path, FileWriter>>& files);
 
 // True for the names AtomicFile (or an older spinfin) leaves behind when killed: "*.tmp".
 bool is_temporary_name(const std::filesystem::path& name);

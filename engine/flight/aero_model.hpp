@@ -110,7 +110,7 @@ inline IncidencePlaneAxes incidence_plane_axes(double phi) {
 }
 
 inline void add_incidence_plane_to_body(const IncidencePlaneCoefficients& ip, const IncidencePlaneAxes& axes,
-                                 AeroCoefficients& body) {
+                                        AeroCoefficients& body) {
   // Component by component, in the order the vector expression
   //   force += (-CA, 0, 0) + CY y_ip - CN z_ip,  moment += (Cl, 0, 0) + Cm y_ip + Cn z_ip
   // evaluates (the same bits), and inline with incidence_plane_axes: as vector temporaries in
@@ -132,6 +132,5 @@ inline void add_incidence_plane_to_body(const IncidencePlaneCoefficients& ip, co
   body.moment.y() += my;
   body.moment.z() += mz;
 }
-
 
 }  // namespace spinfin::flight

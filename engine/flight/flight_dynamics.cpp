@@ -3,8 +3,6 @@
 #include <cmath>
 #include <vector>
 
-#include "engine/core/units.hpp"
-
 namespace spinfin::flight {
 
 void incidence(const Eigen::Vector3d& v_body, double& alpha_total, double& roll_orientation) {

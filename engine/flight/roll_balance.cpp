@@ -46,17 +46,13 @@ RollBalance balance(const FlightDynamics& dyn, const State& x, double t, double 
   const std::size_t n = turns.size();
   std::vector<Eigen::Vector3d> wdot(n);
   dyn.rolled_angular_accelerations(dyn.snapshot(at), turns, wdot);  // the air data are those of every turn
-  std::vector<double> pdot(n);
-  double mean = 0.0;
-  for (std::size_t j = 0; j < n; ++j) {
-    pdot[j] = sign * wdot[j].x();
-    mean += pdot[j] / static_cast<double>(n);
-  }
+  double mean = 0.0;  // dp/dt along the spin, sign * wdot.x(), over the turns
+  for (const Eigen::Vector3d& a : wdot) mean += sign * a.x() / static_cast<double>(n);
   out.evaluated = true;
   out.drive = mean;
-  for (double v : pdot) {
-    out.hold_low = std::min(out.hold_low, v - mean);
-    out.hold_high = std::max(out.hold_high, v - mean);
+  for (const Eigen::Vector3d& a : wdot) {
+    out.hold_low = std::min(out.hold_low, sign * a.x() - mean);
+    out.hold_high = std::max(out.hold_high, sign * a.x() - mean);
   }
   return out;
 }

@@ -100,13 +100,18 @@ constexpr std::string_view kTrajectoryHeader =
 // write_trajectory_row's room (kMaxRowChars) is for 31 columns: 30 numbers and the status.
 static_assert(std::ranges::count(kTrajectoryHeader, ',') == 30, "a column more needs kMaxRowChars and the row writer");
 
-// Rows formatted as one piece of trajectory.csv.
-std::string rows_text(std::span<const flight::TrajectoryRow> rows) {
-  std::string text;
-  auto buffer = std::make_unique_for_overwrite<char[]>(rows.size() * kMaxRowChars);
-  char* p = buffer.get();
+// Rows formatted as one piece of trajectory.csv, in the buffer they were written into (room for
+// the longest rows; not copied into a string of their length).
+struct RowsText {
+  std::unique_ptr<char[]> data;
+  std::size_t size = 0;
+  std::string_view view() const { return {data.get(), size}; }
+};
+RowsText rows_text(std::span<const flight::TrajectoryRow> rows) {
+  RowsText text{std::make_unique_for_overwrite<char[]>(rows.size() * kMaxRowChars)};
+  char* p = text.data.get();
   for (const flight::TrajectoryRow& w : rows) p = write_trajectory_row(p, w);
-  text.assign(buffer.get(), p);
+  text.size = static_cast<std::size_t>(p - text.data.get());
   return text;
 }
 
@@ -116,7 +121,8 @@ constexpr std::size_t kBlockRows = 192;  // rows per piece: ~64 KB of text
 std::string trajectory_csv(const flight::FlightResult& r) {
   std::string out(kTrajectoryHeader);
   const std::span<const flight::TrajectoryRow> rows(r.rows);
-  for (std::size_t k = 0; k < rows.size(); k += kBlockRows) out += rows_text(rows.subspan(k, std::min(kBlockRows, rows.size() - k)));
+  for (std::size_t k = 0; k < rows.size(); k += kBlockRows)
+    out += rows_text(rows.subspan(k, std::min(kBlockRows, rows.size() - k))).view();
   return out;
 }
 
@@ -213,7 +219,7 @@ struct FlightOutputStream::Impl {
   struct Piece {
     std::size_t index = 0;
     std::vector<flight::TrajectoryRow> rows;
-    std::string text;
+    RowsText text;
     bool last = false;  // after it, the writer flushes the file to disk (fsync) at once
   };
   using Message = std::shared_ptr<Piece>;
@@ -230,7 +236,7 @@ struct FlightOutputStream::Impl {
         write(graph, tbb::flow::serial, [this](const Message& m) {
           if (!error) {
             try {
-              csv.write(m->text);
+              csv.write(m->text.view());
               if (m->last) csv.finish();  // while finish() builds and writes summary.json
             } catch (...) {
               error = std::current_exception();
