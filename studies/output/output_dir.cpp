@@ -1,5 +1,8 @@
 #include "studies/output/output_dir.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -86,8 +89,15 @@ std::uint64_t OutputDir::prepare(bool resume) {
   if (next == first) {  // (re)start results.csv with its header
     write_file_atomically(csv_file, csv_header(study_.columns()));
   }
-  csv_ = std::fopen(csv_file.c_str(), "ab");
-  if (csv_ == nullptr) throw WriteError("cannot open " + csv_file.string() + " for appending: " + std::strerror(errno));
+  // O_NOFOLLOW: rows are never appended through a link to a file outside DIR.
+  const int fd = ::open(csv_file.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW | O_CLOEXEC);
+  if (fd >= 0) csv_ = ::fdopen(fd, "ab");
+  if (csv_ == nullptr) {
+    const int error = errno;
+    if (fd >= 0) ::close(fd);
+    if (error == ELOOP) refuse_symlink(csv_file, "--out " + d + ": " + csv_file.string());
+    throw WriteError("cannot open " + csv_file.string() + " for appending: " + std::strerror(error));
+  }
   return next;
 }
 

@@ -68,7 +68,11 @@ OutputLock OutputLock::acquire(const fs::path& lock_file, const std::string& wha
   // A holder removes its lock file when it finishes; if that happens between our open and our
   // flock we hold a lock on a file nobody else will open, so check and retry on the new one.
   for (int attempt = 0; attempt < 100; ++attempt) {
-    const int fd = ::open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    // O_NOFOLLOW: a lock file that is a link would have its target's content replaced below.
+    const int fd = ::open(lock_file.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd < 0 && errno == ELOOP)
+      throw OutputDirError(what + ": the lock file " + lock_file.string() +
+                           " is a symbolic link; spinfin does not write through links: remove it");
     if (fd < 0)
       throw OutputDirError(what + ": cannot create the lock file " + lock_file.string() + ": " + std::strerror(errno));
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
@@ -101,13 +105,24 @@ OutputLock OutputLock::folder(const fs::path& dir, const std::string& option) {
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw OutputDirError(what + " exists and is not a folder");
   fs::create_directories(dir, ec);
   if (ec) throw OutputDirError(what + ": cannot create the folder: " + ec.message());
-  return acquire(dir / kLockFile, what);
+  OutputLock lock = acquire(dir / kLockFile, what);
+  // The folder itself may be a link (the user's choice); nothing in it may be: every output in
+  // it is written by name, and a planted link would carry the write outside (issue 25).
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_symlink(ec) && !is_temporary_name(it->path().filename()))
+      throw OutputDirError(what + ": " + it->path().string() +
+                           " is a symbolic link; spinfin does not write through links into an output folder: remove "
+                           "it or choose another folder");
+  remove_stale_temporaries(dir);  // of killed runs: the lock says no other writer is at work here
+  return lock;
 }
 
 OutputLock OutputLock::file(const fs::path& file, const std::string& option) {
   if (file.empty() || !file.has_filename()) throw OutputDirError(option + " '" + file.string() + "': not a file name");
   const std::string what = option + " " + file.string();
   std::error_code ec;
+  if (fs::is_symlink(file, ec))
+    throw OutputDirError(what + " is a symbolic link; spinfin does not write through links: remove it or choose another file");
   if (fs::is_directory(file, ec)) throw OutputDirError(what + " is a folder, not a file");
   const fs::path parent = file.parent_path();
   if (!parent.empty()) {
@@ -121,7 +136,9 @@ OutputLock OutputLock::file(const fs::path& file, const std::string& option) {
     throw OutputDirError(what + ": the folder " + folder.string() + " is not writable: " + std::strerror(errno));
   if (fs::exists(file, ec) && ::access(file.c_str(), W_OK) != 0)
     throw OutputDirError(what + " is not writable: " + std::strerror(errno));
-  return acquire(file.string() + ".lock", what);
+  OutputLock lock = acquire(file.string() + ".lock", what);
+  remove_stale_temporaries(folder, file.filename().string() + ".");
+  return lock;
 }
 
 OutputLock::OutputLock(OutputLock&& other) noexcept : path_(std::move(other.path_)), fd_(other.fd_) { other.fd_ = -1; }
@@ -133,7 +150,7 @@ OutputLock::~OutputLock() {
 }
 
 std::optional<std::string> OutputLock::holder_of_folder(const fs::path& dir) {
-  const int fd = ::open((dir / kLockFile).c_str(), O_RDONLY | O_CLOEXEC);
+  const int fd = ::open((dir / kLockFile).c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
   if (fd < 0) return std::nullopt;
   std::optional<std::string> holder;
   if (::flock(fd, LOCK_SH | LOCK_NB) != 0) holder = read_holder(fd);

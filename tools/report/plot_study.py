@@ -32,6 +32,7 @@ import sys
 import textwrap
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from safe_output import check_writable, run, save_figure  # noqa: E402
 from study_data import MARGIN, Choice, Flight, FolderError, Optimization, label, open_folder  # noqa: E402
 
 plt = grid = optimization_figure = sampled_figure = fly_figure = pictures = None  # loaded once there is a folder to draw
@@ -178,9 +179,8 @@ def save(fig, path, title, text):
     width = max(60, int(fig.get_figwidth() * 13))  # characters at 7 pt, leaving room for a legend
     fig.text(0.01, -0.005, "\n".join(textwrap.wrap(text, width)), fontsize=7, ha="left", va="top",
              style="italic")
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     # The caption also goes into the PNG's text chunk (Description), where tests and tools read it.
-    fig.savefig(path, dpi=110, bbox_inches="tight", pad_inches=0.15, metadata=image_metadata(path, title, text))
+    save_figure(fig, path, dpi=110, bbox_inches="tight", pad_inches=0.15, metadata=image_metadata(path, title, text))
     plt.close(fig)
     print(path, flush=True)
 
@@ -237,6 +237,8 @@ def main(argv):
 def save_all(args, title, figures, caption_of):
     """Draws and saves each figure in turn, one progress line per figure on stderr."""
     paths = output_paths(args.folder, args.out, [n for n, _, _ in figures])
+    for path in paths:  # a link or an unwritable folder is refused before anything is drawn
+        check_writable(path)
     for k, ((name, draw, notes), path) in enumerate(zip(figures, paths)):
         fig = draw()
         save(fig, path, title, caption_of(notes))
@@ -244,4 +246,4 @@ def save_all(args, title, figures, caption_of):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(run(lambda: main(sys.argv[1:]), "spinfin plot", (FolderError,)))

@@ -20,6 +20,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import fly_figure  # noqa: E402
+from safe_output import check_writable, run, save_figure  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 VEHICLES = os.path.join(ROOT, "configs", "vehicles")
@@ -58,7 +59,7 @@ def save(fig, out, name, caption):
     fig.text(0.01, 0.005, caption, fontsize=7, ha="left", va="bottom", style="italic")
     fig.tight_layout(rect=(0, 0.03, 1, 1))
     path = os.path.join(out, name)
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
     print(path, flush=True)
     Progress.done += 1
@@ -238,7 +239,7 @@ def main():
     parser.add_argument("--out", default=os.path.join("results", "paper"))
     parser.add_argument("--quick", action="store_true", help="reduced resolution (tests)")
     args = parser.parse_args()
-    os.makedirs(args.out, exist_ok=True)
+    check_writable(os.path.join(args.out, "fig2.png"))  # a folder that cannot be written: exit 2 now
     sf = Spinfin(args.spinfin)
     failures = 0
     Progress.total = sum(n for _, n in FIGURES)
@@ -254,4 +255,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run(main, "spinfin report"))

@@ -239,8 +239,9 @@ void register_table(CLI::App& app) {
       "  --mach 2,3,4:10:2   --alpha 0:24:1   --cant -8:8:2 (degrees for alpha and cant).");
   add_fin_model(cmd, o->model);
   cmd->add_option("--out", o->out, "table file to write or reuse (an existing file that is not a spinfin table is refused)")->required();
-  cmd->add_flag("--force", o->force, "overwrite --out even when it is not a spinfin table");
-  cmd->add_option("--csv", o->csv, "also write every node as CSV (mach, alpha_deg, cant_deg, roll_deg, coefficients, status)");
+  cmd->add_flag("--force", o->force, "overwrite --out even when it is not a spinfin table (and --csv when it is not a fin-table CSV)");
+  cmd->add_option("--csv", o->csv, "also write every node as CSV (mach, alpha_deg, cant_deg, roll_deg, coefficients, status); "
+                                   "an existing file that is not such a CSV is refused unless --force");
   cmd->add_option("--mach", o->mach, "Mach values (default 2,3,4,5,6,8,10,12)");
   cmd->add_option("--alpha", o->alpha, "total incidence values, deg (default 0:24:1)");
   cmd->add_option("--cant", o->cant, "control cant values of the movable fins, deg (default -8:8:2)");
@@ -282,10 +283,15 @@ void register_table(CLI::App& app) {
       if (std::filesystem::weakly_canonical(o->csv) == std::filesystem::weakly_canonical(o->out))
         throw std::invalid_argument("--csv " + o->csv + ": the same file as --out");
       csv_lock.emplace(studies::OutputLock::file(o->csv, "--csv"));
+      if (std::filesystem::exists(o->csv) && !o->force && !is_fin_table_csv(o->csv))
+        throw std::invalid_argument("--csv " + o->csv + " exists and is not a spinfin fin-table CSV; choose another "
+                                    "file, or pass --force to overwrite it");
     }
     const auto t0 = std::chrono::steady_clock::now();
     bool reused = false;
-    const fins::AeroTable t = fins::AeroTable::load_or_build(o->out, in, g, o->threads, &reused);
+    std::string damage;
+    const fins::AeroTable t = fins::AeroTable::load_or_build(o->out, in, g, o->threads, &reused, &damage);
+    if (!damage.empty()) std::fprintf(stderr, "spinfin: note: %s was not used and is rebuilt: %s\n", o->out.c_str(), damage.c_str());
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::map<std::string, std::size_t> counts;
     for (int im = 0; im < static_cast<int>(g.mach.size()); ++im)

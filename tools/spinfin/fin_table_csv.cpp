@@ -1,5 +1,7 @@
 #include "tools/spinfin/fin_table_csv.hpp"
 
+#include <fstream>
+
 #include "engine/core/status.hpp"
 #include "engine/core/units.hpp"
 #include "studies/output/csv.hpp"
@@ -38,6 +40,12 @@ std::string fin_table_csv(const fins::AeroTable& table) {
           out += '\n';
         }
   return out;
+}
+
+bool is_fin_table_csv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  return static_cast<bool>(std::getline(in, line)) && line.rfind("mach,alpha_deg,cant_deg,roll_deg,", 0) == 0;
 }
 
 }  // namespace spinfin::cli

@@ -15,5 +15,9 @@ namespace spinfin::cli {
 const std::vector<std::string>& fin_table_csv_columns();
 // The whole file: header, then rows in the table's order (Mach, alpha, cant, roll; roll fastest).
 std::string fin_table_csv(const fins::AeroTable& table);
+// True when `path` starts like a file fin_table_csv wrote (its first columns: mach, alpha_deg,
+// cant_deg, roll_deg; an older spinfin's has fewer columns after them): `table --csv` replaces
+// such a file, and refuses any other unless --force.
+bool is_fin_table_csv(const std::string& path);
 
 }  // namespace spinfin::cli

@@ -1,5 +1,8 @@
 // engine/core/atomic_file.hpp: a file is replaced whole or not at all, and files written
 // together are all kept as they were when one of them cannot be written.
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <filesystem>
 
 #include <gmock/gmock.h>
@@ -66,6 +69,73 @@ TEST(AtomicFile, FilesWrittenTogetherAreAllKeptWhenOneFails) {
   }
   EXPECT_EQ(slurp(dir.path() / "trajectory.csv"), "old rows");
   EXPECT_EQ(names_in(dir.path()), std::vector<std::string>{"trajectory.csv"});
+}
+
+TEST(AtomicFile, ATargetThatIsALinkIsRefusedAndWhatItPointsToIsKept) {
+  TempDir dir("atomic-link");
+  write_text(dir.path() / "outside.txt", "precious");
+  fs::create_symlink(dir.path() / "outside.txt", dir.path() / "summary.json");
+  try {
+    write_file_atomically(dir.path() / "summary.json", "{}");
+    ADD_FAILURE() << "no UnsafeOutputPath";
+  } catch (const UnsafeOutputPath& e) {
+    EXPECT_THAT(std::string(e.what()), HasSubstr((dir.path() / "summary.json").string() + " is a symbolic link"));
+  }
+  EXPECT_EQ(slurp(dir.path() / "outside.txt"), "precious");
+  EXPECT_TRUE(fs::is_symlink(dir.path() / "summary.json"));
+  EXPECT_EQ(names_in(dir.path()), (std::vector<std::string>{"outside.txt", "summary.json"}));  // no temporary left
+}
+
+TEST(AtomicFile, LinksPlantedAtTheOldTemporaryNamesAreNeverWrittenThrough) {
+  // An older spinfin wrote NAME.<pid>.tmp with O_TRUNC: a link planted at the next pid's name
+  // received the file. Now the name carries 64 random bits and is created exclusively: the
+  // planted links (at every name a guess could reach) stay links to an unchanged file.
+  TempDir dir("atomic-planted");
+  write_text(dir.path() / "outside.txt", "precious");
+  fs::create_symlink(dir.path() / "outside.txt", dir.path() / ("a.csv." + std::to_string(::getpid()) + ".tmp"));
+  fs::create_symlink(dir.path() / "outside.txt", dir.path() / "a.csv.tmp");
+  write_file_atomically(dir.path() / "a.csv", "rows");
+  EXPECT_EQ(slurp(dir.path() / "a.csv"), "rows");
+  EXPECT_FALSE(fs::is_symlink(dir.path() / "a.csv"));
+  EXPECT_EQ(slurp(dir.path() / "outside.txt"), "precious");
+}
+
+TEST(AtomicFile, TemporaryNamesAreUnpredictable) {
+  // Two files written in a row by one process get different temporary names: seen while open.
+  TempDir dir("atomic-names");
+  AtomicFile a(dir.path() / "x.csv"), b(dir.path() / "x.csv");
+  const auto names = names_in(dir.path());
+  ASSERT_EQ(names.size(), 2u);
+  EXPECT_NE(names[0], names[1]);
+  for (const auto& n : names) {
+    EXPECT_THAT(n, ::testing::StartsWith("x.csv." + std::to_string(::getpid()) + "."));
+    EXPECT_EQ(n.size(), std::string("x.csv.").size() + std::to_string(::getpid()).size() + 1 + 16 + 4) << n;
+  }
+}
+
+TEST(AtomicFile, StaleTemporariesOfDeadWritersAreRemovedLiveOnesKept) {
+  TempDir dir("atomic-stale");
+  // A pid that is surely gone: a child that has exited and been reaped.
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);
+  const std::string dead = std::to_string(child), alive = std::to_string(::getppid());
+  write_text(dir.path() / ("trajectory.csv." + dead + ".0123456789abcdef.tmp"), "38 MB of rows");
+  write_text(dir.path() / ("results.csv." + dead + ".tmp"), "an older spinfin's name");
+  write_text(dir.path() / "study.json.tmp", "no pid at all");
+  write_text(dir.path() / ("summary.json." + alive + ".fedcba9876543210.tmp"), "a writer at work");
+  write_text(dir.path() / ("summary.json." + std::to_string(::getpid()) + ".00000000000000ff.tmp"), "ours");
+  write_text(dir.path() / "results.csv", "kept");
+  EXPECT_EQ(remove_stale_temporaries(dir.path()), 3u);
+  std::vector<std::string> kept{"results.csv", "summary.json." + std::to_string(::getpid()) + ".00000000000000ff.tmp",
+                                "summary.json." + alive + ".fedcba9876543210.tmp"};
+  std::sort(kept.begin(), kept.end());
+  EXPECT_EQ(names_in(dir.path()), kept);
+  // With a prefix only that file's temporaries are looked at.
+  write_text(dir.path() / ("a.bin." + dead + ".tmp"), "x");
+  write_text(dir.path() / ("b.bin." + dead + ".tmp"), "x");
+  EXPECT_EQ(remove_stale_temporaries(dir.path(), "a.bin."), 1u);
+  EXPECT_TRUE(fs::exists(dir.path() / ("b.bin." + dead + ".tmp")));
 }
 
 TEST(AtomicFile, TemporaryNamesAreRecognised) {

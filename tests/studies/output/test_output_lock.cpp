@@ -68,6 +68,49 @@ TEST(OutputLock, UnusablePathsAreOutputErrorsNamingTheOption) {
   EXPECT_THAT(refusal([&] { OutputLock::file(dir.path()); }), HasSubstr("is a folder, not a file"));
 }
 
+TEST(OutputLock, ALockFileThatIsALinkIsRefusedAndItsTargetKept) {
+  // The lock's record (pid, command, start) was written through a planted link (issue 25).
+  TempDir dir("lock-link");
+  write_text(dir.path() / "outside.txt", "precious");
+  fs::create_directories(dir.path() / "out");
+  fs::create_symlink(dir.path() / "outside.txt", dir.path() / "out" / studies::kLockFile);
+  EXPECT_THAT(refusal([&] { OutputLock::folder(dir.path() / "out"); }), HasSubstr("is a symbolic link"));
+  fs::create_symlink(dir.path() / "outside.txt", dir.path() / "t.bin.lock");
+  EXPECT_THAT(refusal([&] { OutputLock::file(dir.path() / "t.bin"); }), HasSubstr("is a symbolic link"));
+  EXPECT_EQ(slurp(dir.path() / "outside.txt"), "precious");
+}
+
+TEST(OutputLock, AFolderHoldingALinkIsRefusedButTheFolderMayBeALink) {
+  TempDir dir("lock-folder-link");
+  write_text(dir.path() / "outside.csv", "precious");
+  fs::create_directories(dir.path() / "out");
+  fs::create_symlink(dir.path() / "outside.csv", dir.path() / "out/results.csv");
+  EXPECT_THAT(refusal([&] { OutputLock::folder(dir.path() / "out"); }),
+              HasSubstr((dir.path() / "out/results.csv").string() + " is a symbolic link"));
+  // The user's own choice: --out is a link to an empty folder.
+  fs::create_directories(dir.path() / "real");
+  fs::create_directory_symlink(dir.path() / "real", dir.path() / "alias");
+  EXPECT_NO_THROW(OutputLock::folder(dir.path() / "alias"));
+  // A file output that is a link is refused too.
+  fs::create_symlink(dir.path() / "outside.csv", dir.path() / "table.bin");
+  EXPECT_THAT(refusal([&] { OutputLock::file(dir.path() / "table.bin"); }), HasSubstr("is a symbolic link"));
+  EXPECT_EQ(slurp(dir.path() / "outside.csv"), "precious");
+}
+
+TEST(OutputLock, LockingAFolderRemovesTheTemporariesOfKilledRuns) {
+  TempDir dir("lock-stale");
+  write_text(dir.path() / "trajectory.csv.999999999.0123456789abcdef.tmp", "rows of a killed fly");
+  write_text(dir.path() / "summary.json", "{}");
+  { const OutputLock lock = OutputLock::folder(dir.path()); }
+  EXPECT_FALSE(fs::exists(dir.path() / "trajectory.csv.999999999.0123456789abcdef.tmp"));
+  EXPECT_TRUE(fs::exists(dir.path() / "summary.json"));
+  write_text(dir.path() / "t.bin.999999999.tmp", "a killed table build");
+  write_text(dir.path() / "u.bin.999999999.tmp", "another file's");
+  { const OutputLock lock = OutputLock::file(dir.path() / "t.bin"); }
+  EXPECT_FALSE(fs::exists(dir.path() / "t.bin.999999999.tmp"));
+  EXPECT_TRUE(fs::exists(dir.path() / "u.bin.999999999.tmp"));
+}
+
 TEST(OutputLock, ScratchFilesDoNotCountAsResults) {
   TempDir dir("lock-scratch");
   EXPECT_TRUE(studies::holds_no_results(dir.path() / "missing"));
