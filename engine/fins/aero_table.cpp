@@ -20,7 +20,8 @@ namespace {
 
 // 2: roll damping added; 3: pitch damping; 4: the Magnus side force and yaw moment; 5: the
 // in-plane roll-rate normal force and pitching moment.
-constexpr char kMagic[8] = {'S', 'P', 'F', 'N', 'T', 'A', 'B', '5'};
+// Format 6: format 5 (14 values per node) with the content checksum at the end (binary_io.hpp).
+constexpr char kMagic[8] = {'S', 'P', 'F', 'N', 'T', 'A', 'B', '6'};
 
 // Status stored as rank * 16 + enumerator so the max over nodes is the worst status.
 double encode(Status s) { return status_severity(s) * 16.0 + static_cast<double>(static_cast<int>(s)); }
@@ -299,7 +300,8 @@ void AeroTable::save(const std::string& path) const {
   put_vector(o, grid_.alpha);
   put_vector(o, grid_.cant);
   put_vector(o, data_);
-  write_file_atomically(path, o.str());  // a reader (another flight's cache lookup) never sees half a table
+  // A reader (another flight's cache lookup) never sees half a table.
+  write_file_atomically(path, binary::with_checksum(std::move(o).str()));
 }
 
 bool AeroTable::is_table_file(const std::string& path) {
@@ -308,36 +310,62 @@ bool AeroTable::is_table_file(const std::string& path) {
   return in.read(magic, sizeof magic) && std::memcmp(magic, kMagic, sizeof kMagic) == 0;
 }
 
-std::optional<AeroTable> AeroTable::load(const std::string& path, std::uint64_t expected_hash) {
-  return read(path, &expected_hash);
+std::optional<AeroTable> AeroTable::load(const std::string& path, std::uint64_t expected_hash, std::string* damage) {
+  return read(path, &expected_hash, damage);
 }
 
-std::optional<AeroTable> AeroTable::read(const std::string& path, const std::uint64_t* expected_hash) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  char magic[sizeof kMagic];
-  if (!in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof kMagic) != 0) return std::nullopt;
+std::optional<AeroTable> AeroTable::read(const std::string& path, const std::uint64_t* expected_hash, std::string* damage) {
+  {  // magic and hash first: a stale or foreign file is told without reading it whole
+    std::ifstream head(path, std::ios::binary);
+    char magic[sizeof kMagic];
+    std::uint64_t hash = 0;
+    if (!head.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof kMagic) != 0 || !get(head, hash) ||
+        (expected_hash && hash != *expected_hash))
+      return std::nullopt;
+  }
+  const std::optional<std::string> bytes = binary::read_checksummed(path, std::uint64_t{1} << 40, damage);
+  if (!bytes) return std::nullopt;
+  std::istringstream in(*bytes, std::ios::binary);
+  in.ignore(sizeof kMagic);
   AeroTable t;
   std::int32_t nr = 0;
-  if (!get(in, t.hash_) || (expected_hash && t.hash_ != *expected_hash) || !get(in, nr) || nr < 4) return std::nullopt;
+  const auto damaged = [&](const std::string& why) -> std::optional<AeroTable> {
+    if (damage) *damage = why;
+    return std::nullopt;
+  };
+  if (!get(in, t.hash_) || !get(in, nr) || nr < 4) return damaged("its roll grid is malformed");
   t.grid_.roll_count = nr;
   constexpr std::uint64_t kMax = 1ull << 32;
   if (!get_vector(in, t.grid_.mach, kMax) || !get_vector(in, t.grid_.alpha, kMax) ||
       !get_vector(in, t.grid_.cant, kMax) || !get_vector(in, t.data_, kMax))
-    return std::nullopt;
+    return damaged("it ends early");
   const std::size_t expected = t.grid_.mach.size() * t.grid_.alpha.size() * t.grid_.cant.size() *
                                static_cast<std::size_t>(nr) * kComponents;
   if (t.data_.size() != expected || t.grid_.mach.empty() || t.grid_.alpha.empty() || t.grid_.cant.empty())
-    return std::nullopt;
+    return damaged("its node count does not match its grid");
+  for (const std::vector<double>* v : {&t.grid_.mach, &t.grid_.alpha, &t.grid_.cant, &t.data_})
+    if (const long i = binary::first_non_finite(*v); i >= 0)
+      return damaged("it holds a value that is not finite (entry " + std::to_string(i) + ")");
+  for (std::size_t i = kComponents - 1; i < t.data_.size(); i += kComponents) {
+    const double code = t.data_[i];
+    const bool known = code >= 0.0 && code < 16.0 * 16.0 && code == std::floor(code) &&
+                       static_cast<int>(code) % 16 < static_cast<int>(all_statuses.size()) && encode(decode(code)) == code;
+    if (!known) return damaged("it holds an unknown status at node " + std::to_string(i / kComponents));
+  }
+  for (const auto& [grid, name] : {std::pair{&t.grid_.mach, "mach"}, {&t.grid_.alpha, "alpha"}, {&t.grid_.cant, "cant"}})
+    for (std::size_t i = 1; i < grid->size(); ++i)
+      if (!((*grid)[i] > (*grid)[i - 1])) return damaged(std::string("its ") + name + " grid is not increasing");
   return t;
 }
 
-AeroTable AeroTable::load_or_build(const std::string& path, const TableInputs& inputs,
-                                   const TableGrid& grid, int threads, bool* reused) {
-  if (auto t = load(path, hash_of(inputs, grid))) {
+AeroTable AeroTable::load_or_build(const std::string& path, const TableInputs& inputs, const TableGrid& grid,
+                                   int threads, bool* reused, std::string* rebuilt_because) {
+  std::string damage;
+  if (auto t = load(path, hash_of(inputs, grid), &damage)) {
     if (reused) *reused = true;
     return std::move(*t);
   }
+  if (rebuilt_because) *rebuilt_because = damage;
   AeroTable t = build(inputs, grid, threads);
   t.save(path);
   if (reused) *reused = false;

@@ -83,19 +83,25 @@ class AeroTable {
   static constexpr int kComponents = 14;  // 13 coefficients + status rank (as a double)
 
   static AeroTable build(const TableInputs& inputs, const TableGrid& grid, int threads = 0);
-  // Reads `path` if its hash equals `expected_hash`; nullopt when missing, stale or malformed.
-  static std::optional<AeroTable> load(const std::string& path, std::uint64_t expected_hash);
+  // Reads `path` if its hash equals `expected_hash`; nullopt when missing, stale or damaged.
+  // A file of this format and hash whose content checksum does not match, or that holds a
+  // non-finite value or an unknown status, is damaged: `damage` says why (else left empty).
+  static std::optional<AeroTable> load(const std::string& path, std::uint64_t expected_hash,
+                                       std::string* damage = nullptr);
   // Reads `path` whatever its hash (hash() is the one stored: what built it), when
-  // `expected_hash` is null; nullopt when missing or malformed. A prebuilt table is checked by
+  // `expected_hash` is null; nullopt when missing or damaged. A prebuilt table is checked by
   // comparing hash() with hash_of(inputs, its own grid()).
-  static std::optional<AeroTable> read(const std::string& path, const std::uint64_t* expected_hash = nullptr);
+  static std::optional<AeroTable> read(const std::string& path, const std::uint64_t* expected_hash = nullptr,
+                                       std::string* damage = nullptr);
   // Replaces `path` whole or not at all (engine/core/atomic_file.hpp); WriteError on failure.
   void save(const std::string& path) const;
   // True when `path` starts like a table file of this format (any version or hash).
   static bool is_table_file(const std::string& path);
-  // Loads `path` when current, else builds and saves it. `reused` reports which happened.
+  // Loads `path` when current, else builds and saves it. `reused` reports which happened;
+  // `rebuilt_because` why a current but damaged file was not used (else left empty).
   static AeroTable load_or_build(const std::string& path, const TableInputs& inputs,
-                                 const TableGrid& grid, int threads = 0, bool* reused = nullptr);
+                                 const TableGrid& grid, int threads = 0, bool* reused = nullptr,
+                                 std::string* rebuilt_because = nullptr);
 
   static std::uint64_t hash_of(const TableInputs& inputs, const TableGrid& grid);
 

@@ -13,7 +13,8 @@
 namespace spinfin::vehicle {
 namespace {
 
-constexpr char kMagic[8] = {'S', 'P', 'F', 'N', 'B', 'O', 'D', '1'};
+// 2: format 1 with the content checksum at the end (binary_io.hpp).
+constexpr char kMagic[8] = {'S', 'P', 'F', 'N', 'B', 'O', 'D', '2'};
 constexpr int kNodeValues = 5;   // CA, CN, Cm, Cmq, status
 constexpr int kSlopeValues = 2;  // CN_alpha, Cm_alpha
 
@@ -38,31 +39,43 @@ void save_body_table(const std::string& path, const flight::TabulatedBodyAero& t
   binary::put_vector(o, table.alpha());
   binary::put_vector(o, nodes);
   binary::put_vector(o, slopes);
-  write_file_atomically(path, o.str());
+  write_file_atomically(path, binary::with_checksum(std::move(o).str()));
 }
 
-std::optional<flight::TabulatedBodyAero> load_body_table(const std::string& path, std::uint64_t key) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  char magic[sizeof kMagic];
-  std::uint64_t stored_key = 0;
-  if (!in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof kMagic) != 0 ||
-      !binary::get(in, stored_key) || stored_key != key)
+std::optional<flight::TabulatedBodyAero> load_body_table(const std::string& path, std::uint64_t key, std::string* damage) {
+  {  // magic and key first: a stale or foreign file is told without reading it whole
+    std::ifstream head(path, std::ios::binary);
+    char magic[sizeof kMagic];
+    std::uint64_t stored_key = 0;
+    if (!head.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof kMagic) != 0 ||
+        !binary::get(head, stored_key) || stored_key != key)
+      return std::nullopt;
+  }
+  const auto damaged = [&](const std::string& why) -> std::optional<flight::TabulatedBodyAero> {
+    if (damage) *damage = why;
     return std::nullopt;
+  };
   constexpr std::uint64_t kMax = 1ull << 24;
+  const std::optional<std::string> bytes = binary::read_checksummed(path, 64 * kMax * 8, damage);
+  if (!bytes) return std::nullopt;
+  std::istringstream in(*bytes, std::ios::binary);
+  in.ignore(sizeof kMagic + sizeof key);
   std::vector<double> mach, alpha, nodes, slopes;
   if (!binary::get_vector(in, mach, kMax) || !binary::get_vector(in, alpha, kMax) ||
       !binary::get_vector(in, nodes, kMax * kNodeValues) || !binary::get_vector(in, slopes, kMax * kSlopeValues))
-    return std::nullopt;
+    return damaged("it ends early");
   if (mach.empty() || alpha.empty() || nodes.size() != mach.size() * alpha.size() * kNodeValues ||
       slopes.size() != mach.size() * kSlopeValues)
-    return std::nullopt;
+    return damaged("its node count does not match its grid");
+  for (const std::vector<double>* v : {&mach, &alpha, &nodes, &slopes})
+    if (const long i = binary::first_non_finite(*v); i >= 0)
+      return damaged("it holds a value that is not finite (entry " + std::to_string(i) + ")");
   std::vector<flight::BodyCoefficients> n(mach.size() * alpha.size());
   for (std::size_t i = 0; i < n.size(); ++i) {
     const double* v = &nodes[i * kNodeValues];
     const double status = v[4];
     if (!(status >= 0.0 && status < static_cast<double>(all_statuses.size())) || status != static_cast<int>(status))
-      return std::nullopt;
+      return damaged("it holds an unknown status at node " + std::to_string(i));
     n[i] = flight::BodyCoefficients{v[0], v[1], v[2], static_cast<Status>(static_cast<int>(status)), v[3]};
   }
   std::vector<flight::StaticStability> s(mach.size());
@@ -70,7 +83,7 @@ std::optional<flight::TabulatedBodyAero> load_body_table(const std::string& path
   try {
     return flight::TabulatedBodyAero(std::move(mach), std::move(alpha), std::move(n), std::move(s));
   } catch (const std::invalid_argument&) {
-    return std::nullopt;  // grids not increasing: not a table this code wrote
+    return damaged("its grids are not increasing");
   }
 }
 

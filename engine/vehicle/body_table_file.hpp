@@ -17,7 +17,10 @@ namespace spinfin::vehicle {
 std::string body_table_file_name(std::uint64_t key);
 
 void save_body_table(const std::string& path, const flight::TabulatedBodyAero& table, std::uint64_t key);
-// The table in `path` if it is a body table file with this key; nullopt otherwise.
-std::optional<flight::TabulatedBodyAero> load_body_table(const std::string& path, std::uint64_t key);
+// The table in `path` if it is a body table file with this key; nullopt otherwise. A file with
+// this key whose checksum does not match, or that holds a non-finite value, is damaged:
+// `damage` says why (else left empty).
+std::optional<flight::TabulatedBodyAero> load_body_table(const std::string& path, std::uint64_t key,
+                                                         std::string* damage = nullptr);
 
 }  // namespace spinfin::vehicle

@@ -10,6 +10,7 @@
 
 #include "engine/body/body_coefficients.hpp"
 #include "engine/body/surface_flow.hpp"
+#include "engine/core/atomic_file.hpp"
 #include "engine/core/fnv1a.hpp"
 #include "engine/core/parallel_build.hpp"
 #include "engine/vehicle/body_table_file.hpp"
@@ -77,6 +78,12 @@ std::uint64_t body_table_key(const Vehicle& vehicle, const TableAeroOptions& o) 
   return fnv1a64(s.str());
 }
 
+namespace {
+void note_damaged(const TableAeroOptions& o, const std::string& path, const std::string& damage) {
+  if (!damage.empty() && o.note) o.note("the cached table " + path + " was not used and is rebuilt: " + damage);
+}
+}  // namespace
+
 flight::TabulatedBodyAero load_or_build_body_table(const Vehicle& vehicle, const TableAeroOptions& o, int threads,
                                                    bool* reused, std::string* cache_path) {
   if (reused) *reused = false;
@@ -85,10 +92,13 @@ flight::TabulatedBodyAero load_or_build_body_table(const Vehicle& vehicle, const
   const std::uint64_t key = body_table_key(vehicle, o);
   const std::string path = (std::filesystem::path(o.cache_dir) / body_table_file_name(key)).string();
   if (cache_path) *cache_path = path;
-  if (auto t = load_body_table(path, key)) {
+  remove_stale_temporaries(o.cache_dir, body_table_file_name(key) + ".");
+  std::string damage;
+  if (auto t = load_body_table(path, key, &damage)) {
     if (reused) *reused = true;
     return std::move(*t);
   }
+  note_damaged(o, path, damage);
   flight::TabulatedBodyAero t = build_body_table(vehicle, o, threads);
   save_body_table(path, t, key);
   return t;
@@ -133,7 +143,11 @@ fins::AeroTable build_fin_table(const Vehicle& vehicle, const TableAeroOptions& 
                 static_cast<unsigned long long>(fins::AeroTable::hash_of(inputs, o.fin_grid)));
   const std::string path = (std::filesystem::path(o.cache_dir) / name).string();
   if (cache_path) *cache_path = path;
-  return fins::AeroTable::load_or_build(path, inputs, o.fin_grid, threads, reused);
+  remove_stale_temporaries(o.cache_dir, std::string(name) + ".");
+  std::string damage;
+  fins::AeroTable t = fins::AeroTable::load_or_build(path, inputs, o.fin_grid, threads, reused, &damage);
+  note_damaged(o, path, damage);
+  return t;
 }
 
 std::uint64_t fin_table_key(const Vehicle& vehicle, const TableAeroOptions& o) {

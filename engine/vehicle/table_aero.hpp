@@ -51,6 +51,9 @@ struct TableAeroOptions {
   // model's entropy-layer swallowing; vehicle lengths in metres). Unset: Re 1e6 on the base
   // diameter.
   std::optional<double> reynolds_per_metre;
+  // Told when a cached table file was found damaged and rebuilt (its path and why); the
+  // command line says it on stderr. Unset: rebuilt silently.
+  std::function<void(const std::string&)> note;
 };
 
 // Where tables shared between flights live (a study's cache): asked by key, handed the build

@@ -10,6 +10,7 @@
 #include "engine/core/units.hpp"
 #include "engine/flight/us1976_atmosphere.hpp"
 #include "studies/run/shared_cache.hpp"
+#include "studies/spec/notice.hpp"
 #include "studies/scenario/scenario_readers.hpp"
 
 namespace spinfin::studies {
@@ -113,6 +114,7 @@ std::unique_ptr<flight::AeroModel> make_aero(const FlightScenario& s, const std:
   if (s.aero_model != "tables") return std::make_unique<flight::LinearAero>(s.aero);
   vehicle::TableAeroOptions t = s.tables;
   if (t.cache_dir.empty()) t.cache_dir = cache_dir;
+  if (!t.note) t.note = notice_once;
   try {
     if (!shared) return vehicle::table_aero(*s.vehicle, t, nullptr, threads);
     SharedTableStore store(*shared);
