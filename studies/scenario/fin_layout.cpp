@@ -35,8 +35,8 @@ void apply_fin_layout(nlohmann::json& owner, const FinLayout& layout) {
 
 std::string check_fin_layout_value(const std::string& key, const nlohmann::json& value) {
   if (key == kFinCountKey) {
-    if (!value.is_number_integer() || value.get<long long>() < 1 || value.get<long long>() > 64)
-      return "fin_count must be an integer in [1, 64]";
+    if (!value.is_number_integer() || value.get<long long>() < 1 || value.get<long long>() > kMaxFins)
+      return "fin_count must be an integer in [1, " + std::to_string(kMaxFins) + "]";
     return "";
   }
   if (!value.is_string()) return "fin_layout must be a layout name";

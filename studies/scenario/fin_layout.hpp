@@ -17,6 +17,10 @@ namespace spinfin::studies {
 
 inline constexpr const char* kFinCountKey = "fin_count";
 inline constexpr const char* kFinLayoutKey = "fin_layout";
+// The most fins one vehicle may carry, in a vehicle file or from a study's fin_count: the fin
+// table's build grows with the fin count (1000 fins took over a minute), and no spin-finned
+// vehicle has more than a handful.
+inline constexpr int kMaxFins = 64;
 
 struct FinLayout {
   int count = 0;

@@ -45,7 +45,8 @@ void read_initial(const json& j, FlightScenario& s) {
   i.launch.altitude_m = r.required_number("altitude_m", -1e4, 1e7);
   i.launch.latitude = deg_to_rad(r.number("latitude_deg", 0.0, -90.0, 90.0));
   i.launch.longitude = deg_to_rad(r.number("longitude_deg", 0.0, -360.0, 360.0));
-  i.launch.speed_m_s = r.required_number("speed_m_s", 0.0, 1e5);
+  // > 0: at rest the incidence has no direction (a flight at 0 m/s read alpha 92 deg at once).
+  i.launch.speed_m_s = r.required_number("speed_m_s", 0.0, 1e5, true);
   i.launch.flight_path_angle = deg_to_rad(r.number("flight_path_angle_deg", 0.0, -90.0, 90.0));
   i.launch.heading = deg_to_rad(r.number("heading_deg", 0.0, -360.0, 360.0));
   i.alpha_total = deg_to_rad(r.number("alpha_total_deg", 0.0, 0.0, 180.0));
@@ -137,6 +138,39 @@ void check_memory(const FlightScenario& s, bool tables) {
     fail("/aero", "mach_nodes x alpha nodes x cant_nodes x roll_nodes: " + why + "; use fewer nodes");
 }
 
+// A start no flight can leave: it would stop at its first step, or fly where the stop conditions
+// say it has already ended (underground for 60 s with status ok, before these checks).
+void check_start_state(const FlightScenario& s) {
+  const double h = s.config.initial.launch.altitude_m;
+  const flight::StopConditions& st = s.config.stop;
+  const auto metres = [](double x) { return json(x).dump() + " m"; };
+  const json altitude = h, alpha = rad_to_deg(s.config.initial.alpha_total);
+  if (h <= st.altitude_floor_m)
+    fail("/initial/altitude_m", "the flight starts at or below its altitude floor /stop/altitude_floor_m = " +
+                                    metres(st.altitude_floor_m) + ": it would end at once; start above the floor",
+         &altitude);
+  if (h >= st.altitude_ceiling_m)
+    fail("/initial/altitude_m", "the flight starts at or above its altitude ceiling /stop/altitude_ceiling_m = " +
+                                    metres(st.altitude_ceiling_m) + ": it would end at once",
+         &altitude);
+  if (s.config.initial.alpha_total >= st.alpha_limit)
+    fail("/initial/alpha_total_deg", "the flight starts at or beyond its incidence limit /stop/alpha_limit_deg = " +
+                                         json(rad_to_deg(st.alpha_limit)).dump() + ": it would end at once",
+         &alpha);
+}
+
+// The least work the integrator settings ask for: steps of at most max_step_s over max_time_s.
+void check_step_work(const FlightScenario& s) {
+  constexpr double kMaxFlightSteps = 1e8;  // ~20 min of a table flight; the shipped ones take 1e3-1e4
+  const double steps = s.config.stop.max_time_s / s.config.integrator.max_step_s;
+  const json max_step = s.config.integrator.max_step_s;
+  if (!(steps <= kMaxFlightSteps))
+    fail("/integrator/max_step_s", "a flight of up to /stop/max_time_s = " + json(s.config.stop.max_time_s).dump() +
+                                       " s in steps of at most this takes at least " + json(steps).dump() +
+                                       " steps, more than the 1e8 one flight may take; raise max_step_s or shorten max_time_s",
+         &max_step);
+}
+
 }  // namespace
 
 FlightScenario parse_flight_scenario(const json& j, const std::string& base_dir) {
@@ -170,6 +204,8 @@ FlightScenario parse_flight_scenario(const json& j, const std::string& base_dir)
   if (const json* x = top.child("integrator")) read_integrator(*x, s);
   if (const json* x = top.child("resonance")) read_resonance(*x, s);
   top.finish();
+  check_start_state(s);
+  check_step_work(s);
   check_memory(s, tables);
   if (tables) {  // the tables' options complete: bad grids fail here, before any table build
     complete_cant_grid(s);

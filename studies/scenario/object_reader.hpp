@@ -23,7 +23,7 @@ inline constexpr double kInf = HUGE_VAL;
 [[noreturn]] inline void fail(const std::string& ptr, const std::string& why, const json* value = nullptr) {
   std::string msg = (ptr.empty() ? std::string("/") : ptr) + ": " + why;
   if (value != nullptr) msg += " (value: " + short_dump(*value) + ")";  // a long value is cut
-  throw std::invalid_argument(msg);
+  throw std::invalid_argument(visible(msg));
 }
 
 // Reads one JSON object, remembering which keys were used so that unknown keys are errors.

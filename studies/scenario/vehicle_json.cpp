@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/core/units.hpp"
+#include "studies/scenario/fin_layout.hpp"
 #include "studies/spec/json_file.hpp"
 #include "studies/spec/notice.hpp"
 #include "studies/spec/spec_error.hpp"
@@ -40,7 +41,7 @@ class Object {
   }
 
   [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw std::invalid_argument(where_ + ": " + path + ": " + what);
+    throw std::invalid_argument(visible(where_ + ": " + path + ": " + what));
   }
   std::string at(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   bool has(const char* key) const { return j_.contains(key); }
@@ -124,6 +125,9 @@ VehicleSpec parse_vehicle(const json& j, const std::string& where) {
   if (!top.has("fins")) top.fail("fins", "required array is missing (use [] for a bare body)");
   const json& fins = top.raw("fins");
   if (!fins.is_array()) top.fail("fins", "expected an array of fin objects");
+  if (fins.size() > static_cast<std::size_t>(kMaxFins))
+    top.fail("fins", std::to_string(fins.size()) + " fins, more than the " + std::to_string(kMaxFins) +
+                         " a vehicle may carry (a study's fin_count has the same limit)");
   const double length = length_calibers(v.geometry);
   std::vector<std::shared_ptr<const fins::PlanformLoading>> planforms;  // one per distinct planform
   for (std::size_t i = 0; i < fins.size(); ++i) {
@@ -196,6 +200,14 @@ VehicleSpec parse_vehicle(const json& j, const std::string& where) {
     }
     v.fins.fins.push_back(fin);
   }
+  // The surface flow is evaluated at one station (engine/fins/body_surface_flow.hpp): said here,
+  // with the fin's path, rather than by the engine when the table is built.
+  for (std::size_t i = 1; i < v.fins.fins.size(); ++i)
+    if (std::abs(v.fins.fins[i].station - v.fins.fins[0].station) > 1e-9 * length)
+      top.fail("fins[" + std::to_string(i) + "].station",
+               "this fin's centre (" + fmt(v.fins.fins[i].station) + " calibers from the nose tip) is not at fins[0]'s (" +
+                   fmt(v.fins.fins[0].station) + "): fins at different axial stations are not supported (the surface "
+                   "flow is evaluated at one station)");
   v.canonical = j.dump();
   return v;
 }

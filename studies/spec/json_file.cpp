@@ -68,51 +68,93 @@ std::string where(const std::string& source, const std::string& inner) {
   return "'" + source + "'" + (inner.empty() ? "" : " at " + inner);
 }
 
-template <class Json>
-Json parse_limited(std::string_view text, const std::string& source, const std::string& ptr) {
-  using Event = typename Json::parse_event_t;
-  PointerTracker at;
-  const auto check_string = [&](const std::string& s, const char* what) {
+// The limits are checked by a SAX pass that builds nothing, then the text is parsed by the plain
+// DOM parser: both linear. (nlohmann's callback parser, which could check them in one pass, scans
+// the enclosing array for discarded values after every object: a list of a million objects took
+// minutes.) The pass also knows the JSON pointer where a limit or a syntax error is met.
+class LimitChecker final : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  bool null() override { return scalar(); }
+  bool boolean(bool) override { return scalar(); }
+  bool number_integer(number_integer_t) override { return scalar(); }
+  bool number_unsigned(number_unsigned_t) override { return scalar(); }
+  bool number_float(number_float_t, const string_t&) override { return scalar(); }
+  bool string(string_t& s) override {
+    check_string(s, "a string");
+    return scalar();
+  }
+  bool binary(binary_t&) override { return scalar(); }
+  bool start_object(std::size_t) override {
+    open();
+    at_.open();
+    return true;
+  }
+  bool key(string_t& k) override {
+    at_.key(k);
+    check_string(k, "a key");
+    return true;
+  }
+  bool end_object() override {
+    at_.close();
+    return true;
+  }
+  bool start_array(std::size_t) override {
+    open();
+    at_.open_array();
+    return true;
+  }
+  bool end_array() override {
+    at_.close();
+    return true;
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
+    error_ = e.what();
+    syntax_ = e.id / 100 == 1;  // parse_error.1xx; out_of_range.406 is a number beyond a double
+    return false;
+  }
+
+  std::string pointer() const { return at_.pointer(); }
+  const std::string& error() const { return error_; }
+  bool syntax_error() const { return syntax_; }
+
+ private:
+  bool scalar() {
+    at_.value();
+    return true;
+  }
+  void open() const {
+    if (at_.depth() >= static_cast<std::size_t>(kMaxJsonDepth))
+      throw LimitBreach{"arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) + " levels"};
+  }
+  static void check_string(const std::string& s, const char* what) {
     if (s.size() > kMaxJsonStringBytes)
       throw LimitBreach{std::string(what) + " of " + std::to_string(s.size()) + " bytes, more than the " +
                         std::to_string(kMaxJsonStringBytes) + "-byte limit of a JSON string"};
-  };
-  const auto callback = [&](int, Event event, Json& parsed) {
-    switch (event) {
-      case Event::object_start:
-      case Event::array_start:
-        if (at.depth() >= static_cast<std::size_t>(kMaxJsonDepth))
-          throw LimitBreach{"arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) + " levels"};
-        event == Event::array_start ? at.open_array() : at.open();
-        break;
-      case Event::key:
-        at.key(parsed.template get_ref<const std::string&>());
-        check_string(parsed.template get_ref<const std::string&>(), "a key");
-        break;
-      case Event::value:
-        if (parsed.is_string()) check_string(parsed.template get_ref<const std::string&>(), "a string");
-        at.value();
-        break;
-      case Event::object_end:
-      case Event::array_end:
-        at.close();
-        break;
-    }
-    return true;
-  };
-  try {
-    return Json::parse(text.begin(), text.end(), callback);
-  } catch (const LimitBreach& e) {
-    throw SpecError(ptr, where(source, at.pointer()) + ": " + e.reason);
-  } catch (const nlohmann::json::parse_error& e) {
-    std::string what = e.what();  // "[json.exception.parse_error.101] parse error at line 3, ..."
-    if (const auto pos = what.find("] "); pos != std::string::npos) what = what.substr(pos + 2);
-    throw SpecError(ptr, "malformed JSON in '" + source + "': " + what);
-  } catch (const nlohmann::json::exception& e) {  // e.g. "number overflow parsing '1e999'"
-    std::string what = e.what();
-    if (const auto pos = what.find("] "); pos != std::string::npos) what = what.substr(pos + 2);
-    throw SpecError(ptr, where(source, at.pointer()) + ": " + what + " (a number must fit a double)");
   }
+  PointerTracker at_;
+  std::string error_;
+  bool syntax_ = false;
+};
+
+std::string without_exception_id(std::string what) {  // "[json.exception.parse_error.101] parse error at ..."
+  if (const auto pos = what.find("] "); pos != std::string::npos) what = what.substr(pos + 2);
+  return what;
+}
+
+template <class Json>
+Json parse_limited(std::string_view text, const std::string& source, const std::string& ptr) {
+  LimitChecker check;
+  try {
+    if (!nlohmann::json::sax_parse(text.begin(), text.end(), &check)) {
+      if (check.syntax_error()) throw SpecError(ptr, "malformed JSON in '" + source + "': " + without_exception_id(check.error()));
+      // e.g. "number overflow parsing '1e999'"
+      throw SpecError(ptr, where(source, check.pointer()) + ": " + without_exception_id(check.error()) +
+                               " (a number must fit a double)");
+    }
+  } catch (const LimitBreach& e) {
+    throw SpecError(ptr, where(source, check.pointer()) + ": " + e.reason);
+  }
+  return Json::parse(text.begin(), text.end());
 }
 
 std::string read_bounded(const fs::path& file, const std::string& ptr) {

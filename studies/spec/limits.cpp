@@ -7,7 +7,9 @@ namespace spinfin::studies {
 
 std::optional<std::uint64_t> points_in_range(double from, double to, double step) {
   if (!(std::isfinite(from) && std::isfinite(to) && std::isfinite(step) && step > 0.0 && to >= from)) return std::nullopt;
-  const double intervals = std::floor((to - from) / step + 1e-9);  // 1e-9: (1 - 0) / 0.1 = 9.999...
+  // to - from may overflow (from -1e308 to 1e308) where the count does not: then in two parts.
+  const double span_in_steps = std::isfinite(to - from) ? (to - from) / step : to / step - from / step;
+  const double intervals = std::floor(span_in_steps + 1e-9);  // 1e-9: (1 - 0) / 0.1 = 9.999...
   if (!(intervals < 9007199254740992.0)) return std::nullopt;      // 2^53 (also catches inf)
   return static_cast<std::uint64_t>(intervals) + 1;
 }

@@ -12,7 +12,7 @@ ParameterPath ParameterPath::parse(const std::string& text) {
   p.text = text;
   std::size_t i = 0;
   const auto bad = [&](const std::string& why) {
-    throw std::invalid_argument("bad parameter path '" + text + "': " + why);
+    throw std::invalid_argument("bad parameter path '" + visible(text) + "': " + why);
   };
   if (text.empty()) bad("empty path");
   bool expect_key = true;
@@ -127,20 +127,20 @@ void apply_from(nlohmann::json& node, const ParameterPath& path, std::size_t i,
   }
   const PathStep& s = path.steps[i];
   if (s.is_index) {
-    if (!node.is_array()) throw std::invalid_argument(path.text + ": " + prefix(path, i) + " is not an array");
+    if (!node.is_array()) throw std::invalid_argument(visible(path.text) + ": " + prefix(path, i) + " is not an array");
     if (s.index == PathStep::kAll) {
       for (auto& e : node) apply_from(e, path, i + 1, value);
       return;
     }
     if (s.index >= node.size())
-      throw std::invalid_argument(path.text + ": index " + std::to_string(s.index) +
+      throw std::invalid_argument(visible(path.text) + ": index " + std::to_string(s.index) +
                                   " out of range (" + std::to_string(node.size()) + " elements)");
     apply_from(node[s.index], path, i + 1, value);
     return;
   }
-  if (!node.is_object()) throw std::invalid_argument(path.text + ": " + prefix(path, i) + " is not an object");
+  if (!node.is_object()) throw std::invalid_argument(visible(path.text) + ": " + prefix(path, i) + " is not an object");
   if (i + 1 < path.steps.size() && !node.contains(s.key))
-    throw std::invalid_argument(path.text + ": key '" + s.key + "' does not exist");
+    throw std::invalid_argument(visible(path.text) + ": key '" + visible(s.key) + "' does not exist");
   apply_from(node[s.key], path, i + 1, value);
 }
 

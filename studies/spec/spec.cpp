@@ -31,7 +31,8 @@ bool is_random(DesignType t) { return t == DesignType::latin_hypercube || t == D
 
 double Distribution::quantile(double u) const {
   switch (type) {
-    case DistributionType::uniform: return min + (max - min) * u;
+    case DistributionType::uniform:  // max - min may overflow (-1e308 to 1e308): then weighted ends
+      return std::isfinite(max - min) ? min + (max - min) * u : min * (1.0 - u) + max * u;
     case DistributionType::normal: return mean + std * normal_quantile(u);
     case DistributionType::truncated_normal: {
       const double lo = normal_cdf((min - mean) / std), hi = normal_cdf((max - mean) / std);
@@ -85,21 +86,35 @@ namespace {
 
 const std::vector<std::string> kTopKeys = {"name", "description", "kind", "base", "parameters", "design", "outputs"};
 
+// What all the "$file" references of one base may read together: a reference included twice is
+// read (and held) twice, so a few small files that each include the next twice would otherwise
+// grow the base exponentially (15 levels: 3.7 GB).
+struct InlineBudget {
+  std::uintmax_t bytes_left = kMaxJsonFileBytes;
+  int files_left = 10'000;
+};
+
 // Replaces every {"$file": "relative.json"} object by the file's contents (recursively, from
 // the folder of the file that holds the reference).
-void inline_files(nlohmann::json& j, const fs::path& dir, const std::string& ptr, int depth) {
+void inline_files(nlohmann::json& j, const fs::path& dir, const std::string& ptr, int depth, InlineBudget& budget) {
   if (depth > 16) throw SpecError(ptr, "\"$file\" references nested more than 16 deep (a cycle?)");
   if (j.is_object() && j.contains("$file")) {
     if (j.size() != 1) throw SpecError(ptr, "an object with \"$file\" may hold no other key", &j);
     const fs::path file = dir / string_at(j["$file"], pointer_join(ptr, "$file"));
+    std::error_code ec;
+    const std::uintmax_t size = fs::is_regular_file(file, ec) ? fs::file_size(file, ec) : 0;
+    if (--budget.files_left < 0 || (!ec && size > budget.bytes_left))
+      throw SpecError(ptr, "the \"$file\" references of this input read more than " + std::to_string(kMaxJsonFileBytes >> 20) +
+                               " MiB or 10000 files in all (a file included twice counts twice), at '" + file.string() + "'");
+    if (!ec) budget.bytes_left -= size;
     j = read_json_file(file, ptr);
-    inline_files(j, file.parent_path(), ptr, depth + 1);
+    inline_files(j, file.parent_path(), ptr, depth + 1, budget);
     return;
   }
   if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it) inline_files(it.value(), dir, pointer_join(ptr, it.key()), depth);
+    for (auto it = j.begin(); it != j.end(); ++it) inline_files(it.value(), dir, pointer_join(ptr, it.key()), depth, budget);
   } else if (j.is_array()) {
-    for (std::size_t i = 0; i < j.size(); ++i) inline_files(j[i], dir, pointer_join(ptr, i), depth);
+    for (std::size_t i = 0; i < j.size(); ++i) inline_files(j[i], dir, pointer_join(ptr, i), depth, budget);
   }
 }
 
@@ -165,10 +180,12 @@ nlohmann::json read_base(const nlohmann::json& b, const fs::path& base_dir, cons
     const fs::path file = base_dir / b.get<std::string>();
     base = read_json_file(file, "/base");
     dir = file.parent_path();
-    inline_files(base, dir, "/base", 1);
+    InlineBudget budget;
+    inline_files(base, dir, "/base", 1, budget);
   } else {
     base = require_object(b, "/base");
-    inline_files(base, dir, "/base", 0);
+    InlineBudget budget;
+    inline_files(base, dir, "/base", 0, budget);
   }
   require_object(base, "/base");
   if (evaluator) evaluator->prepare_base(base, dir.empty() ? fs::path(".") : dir);

@@ -1,6 +1,9 @@
 #include "studies/spec/spec_error.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
 
 namespace spinfin::studies {
 
@@ -14,9 +17,9 @@ std::string message(const std::string& pointer, const std::string& reason,
 }  // namespace
 
 SpecError::SpecError(std::string pointer, std::string reason, const nlohmann::json* value)
-    : std::invalid_argument(message(pointer, reason, value)),
-      pointer_(std::move(pointer)),
-      reason_(std::move(reason)) {}
+    : std::invalid_argument(message(visible(pointer), visible(reason), value)),
+      pointer_(visible(pointer)),
+      reason_(visible(reason)) {}
 
 SpecError relocated(const SpecError& e, const std::string& pointer) {
   // what() is "<pointer>: <reason>[ (value: ...)]": keep everything after the reason too.
@@ -29,8 +32,51 @@ std::string excerpt(std::string_view text, std::size_t max_chars) {
   return text.size() <= max_chars ? std::string(text) : std::string(text.substr(0, max_chars)) + "...";
 }
 
+namespace {
+bool has_non_finite(const nlohmann::json& j) {
+  if (j.is_number_float()) return !std::isfinite(j.get<double>());
+  if (j.is_structured())
+    for (const auto& v : j)
+      if (has_non_finite(v)) return true;
+  return false;
+}
+// A copy whose non-finite numbers are marker strings, turned into bare inf / -inf / nan below.
+nlohmann::json marked(const nlohmann::json& j) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>()))
+    return std::isnan(j.get<double>()) ? "\x01nan\x01" : j.get<double>() > 0 ? "\x01inf\x01" : "\x01-inf\x01";
+  if (!j.is_structured()) return j;
+  nlohmann::json copy = j;
+  for (auto& v : copy) v = marked(v);
+  return copy;
+}
+}  // namespace
+
+std::string visible(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u != 0x7f) {
+      out += c;
+      continue;
+    }
+    char escape[8];
+    std::snprintf(escape, sizeof escape, "\\u%04x", u);
+    out += escape;
+  }
+  return out;
+}
+
 std::string short_dump(const nlohmann::json& j, std::size_t max_chars) {
-  std::string s = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  std::string s;
+  if (has_non_finite(j)) {
+    s = marked(j).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    for (const char* word : {"nan", "-inf", "inf"})
+      for (std::size_t at; (at = s.find(std::string("\"\\u0001") + word + "\\u0001\"")) != std::string::npos;)
+        s.replace(at, std::strlen(word) + 14, word);
+  } else {
+    s = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  }
   if (s.size() > max_chars) s = s.substr(0, max_chars) + "...";
   return s;
 }

@@ -27,8 +27,12 @@ class SpecError : public std::invalid_argument {
 // value it quotes are kept.
 SpecError relocated(const SpecError& e, const std::string& pointer);
 
-// Compact dump for messages, shortened to about `max_chars`.
+// Compact dump for messages, shortened to about `max_chars`; a number that is not finite reads
+// inf, -inf or nan (JSON would print null).
 std::string short_dump(const nlohmann::json& j, std::size_t max_chars = 60);
+// `text` with every control character (a NUL in a key or a file name, a newline, ...) written
+// visibly as \u00XX: an error message is one line, and a NUL would end it early.
+std::string visible(std::string_view text);
 // `text` itself, or its first `max_chars` characters and "..." (a key named in a message).
 std::string excerpt(std::string_view text, std::size_t max_chars = 60);
 

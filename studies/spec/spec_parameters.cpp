@@ -34,8 +34,11 @@ std::vector<nlohmann::json> expand_range(const nlohmann::json& r, const std::str
     if (auto why = beyond_limit(static_cast<double>(n), kMaxListValues, kJsonValueBytes, "values"); !why.empty())
       throw SpecError(pointer_join(ptr, "count"), why, &r["count"]);
     if (n == 1 && from != to) throw SpecError(ptr, "count 1 needs from == to", &r);
-    for (std::uint64_t i = 0; i < n; ++i)  // endpoints exact: the last value is `to` itself
-      values.emplace_back(i + 1 == n ? to : from + (to - from) * static_cast<double>(i) / static_cast<double>(n - 1));
+    const double span = to - from;  // may overflow (from -1e308 to 1e308): then weighted ends
+    for (std::uint64_t i = 0; i < n; ++i) {  // endpoints exact: the last value is `to` itself
+      const double k = static_cast<double>(i), last = static_cast<double>(n - 1);
+      values.emplace_back(i + 1 == n ? to : std::isfinite(span) ? from + span * k / last : from * ((last - k) / last) + to * (k / last));
+    }
     return values;
   }
   const double step = number_at(r["step"], pointer_join(ptr, "step"));
@@ -64,7 +67,9 @@ std::vector<nlohmann::json> expand_range(const nlohmann::json& r, const std::str
         throw SpecError(ptr, "the values leave the range of a 64-bit integer", &r);
       values.emplace_back(value);
     } else {
-      values.emplace_back(from + step * static_cast<double>(i));
+      const double k = static_cast<double>(i), value = from + step * k;
+      // step * k may overflow where the value does not (from -1e308 in steps of 1e307): in halves.
+      values.emplace_back(std::isfinite(value) ? value : (from / 2.0 + step / 2.0 * k) * 2.0);
     }
   }
   return values;
@@ -239,8 +244,12 @@ Parameter parse_parameter(const nlohmann::json& j, const std::string& ptr, const
   p.column = last.empty() ? p.path.text : last;
   if (j.contains("name")) p.column = string_at(j["name"], pointer_join(ptr, "name"));
   for (const char c : p.column)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-' || c == '[' || c == ']'))
-      throw SpecError(pointer_join(ptr, "name"), "a column name may hold letters, digits and _ . - [ ] only", &j["path"]);
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-' || c == '[' || c == ']')) {
+      // The rejected text: the name given, else the path the column is named after.
+      const bool named = j.contains("name");
+      throw SpecError(named ? pointer_join(ptr, "name") : path_ptr, "a column name may hold letters, digits and _ . - [ ] only",
+                      named ? &j["name"] : &j["path"]);
+    }
 
   const char* expected = expected_kind(ctx.base, p, input);
   const bool random = is_random(ctx.design);

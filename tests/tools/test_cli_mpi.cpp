@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -62,8 +63,12 @@ TEST(CliMpi, StudyOnOneToFourRanksIsByteIdenticalToTheSerialRun) {
     ASSERT_EQ(r.exit_code, 0) << ranks << " ranks: " << r.err;
     EXPECT_EQ(slurp(out + "/results.csv"), reference) << ranks << " ranks";
     EXPECT_EQ(slurp(out + "/study.json"), slurp(dir.path() / "serial/study.json"));
-    // Progress and summary from rank 0 only: the closing progress line and one summary line.
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 2) << r.err;
+    // Progress and summary from rank 0 only: the closing progress line and one summary line. A
+    // slow machine may add timed "progress:" lines (one every few seconds): they are not counted.
+    std::istringstream lines(r.err);
+    std::size_t counted = 0;
+    for (std::string line; std::getline(lines, line);) counted += line.rfind("progress: ", 0) != 0;
+    EXPECT_EQ(counted, 2u) << r.err;
     EXPECT_EQ(occurrences(r.err, "done: 3000/3000 rows"), 1u) << r.err;
     EXPECT_EQ(occurrences(r.err, "results.csv: 3000 rows"), 1u) << r.err;
   }

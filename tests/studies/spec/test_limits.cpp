@@ -8,6 +8,7 @@
 
 #include "studies/spec/limits.hpp"
 #include "studies/spec/spec.hpp"
+#include "tests/studies/study_test_support.hpp"
 
 namespace spinfin::studies {
 namespace {
@@ -28,6 +29,8 @@ TEST(Limits, PointsInRangeCountsWithoutMakingThem) {
   EXPECT_EQ(points_in_range(0.0, 1.0, 0.1), 11u);  // (1 - 0) / 0.1 = 9.999...: the end included
   EXPECT_EQ(points_in_range(2.0, 2.0, 1.0), 1u);
   EXPECT_EQ(points_in_range(2.0, 3.0, 1e-8), 100000001u);
+  // A span that overflows a double (2e308) with a count that does not: 21 points, not "too many".
+  EXPECT_EQ(points_in_range(-1e308, 1e308, 1e307), 21u);
   EXPECT_FALSE(points_in_range(2.0, 1e300, 1e-300).has_value());  // beyond 2^53: no defined cast
   EXPECT_FALSE(points_in_range(3.0, 2.0, 1.0).has_value());
   EXPECT_FALSE(points_in_range(0.0, 1.0, 0.0).has_value());
@@ -70,6 +73,24 @@ TEST(Limits, IntegerRangesNeverOverflow) {
   const Study s = parse_study(json::parse(R"({"kind": "cone", "base": {"half_angle_deg": 10},
     "parameters": [{"path": "mach", "range": {"from": 2, "to": 4, "step": 1}}]})"));
   EXPECT_EQ(json(s.parameters[0].values).dump(), "[2,3,4]");
+}
+
+TEST(Limits, RangesWhoseSpanOverflowsADoubleKeepTheirValuesFinite) {
+  // Issue 25: from -1e308 to 1e308 (each finite, their difference not) gave an infinite value
+  // ("must be finite (value: null)") or "more than 2^53 values" for a 21-point step.
+  spinfin::test::enable_test_evaluators();
+  const Study by_count = parse_study(json::parse(R"({"kind": "rosenbrock", "base": {"x": 0, "y": 0},
+    "parameters": [{"path": "x", "range": {"from": -1e308, "to": 1e308, "count": 3}}]})"));
+  EXPECT_EQ(json(by_count.parameters[0].values).dump(), "[-1e+308,0.0,1e+308]");
+  const Study by_step = parse_study(json::parse(R"({"kind": "rosenbrock", "base": {"x": 0, "y": 0},
+    "parameters": [{"path": "x", "range": {"from": -1e308, "to": 1e308, "step": 1e307}}]})"));
+  ASSERT_EQ(by_step.parameters[0].values.size(), 21u);
+  EXPECT_EQ(by_step.parameters[0].values.front().get<double>(), -1e308);
+  EXPECT_DOUBLE_EQ(by_step.parameters[0].values.back().get<double>(), 1e308);
+  // A finite range keeps its exact formula: the same values as before (0.1 steps from 0).
+  const Study small = parse_study(json::parse(R"({"kind": "rosenbrock", "base": {"x": 0, "y": 0},
+    "parameters": [{"path": "x", "range": {"from": 0, "to": 1, "count": 4}}]})"));
+  EXPECT_EQ(small.parameters[0].values[1].get<double>(), (1.0 - 0.0) * 1.0 / 3.0);
 }
 
 TEST(Limits, ClosestMatchIsBoundedInTime) {
