@@ -111,6 +111,13 @@ std::vector<Seed> load_seeds(const CampaignOptions& o) {
   }
   // Directory order is not portable; the campaign must be.
   std::sort(seeds.begin(), seeds.end(), [](const Seed& a, const Seed& b) { return a.copy < b.copy; });
+  // Links a "$file" may name (json_mutator.cpp): one to itself (ELOOP) and one to a device. A
+  // reader must refuse both with one line; no reader follows a link into a write.
+  for (const Seed& seed : seeds) {
+    std::error_code ec;
+    fs::create_symlink("link-loop.json", seed.copy.parent_path() / "link-loop.json", ec);
+    fs::create_symlink("/dev/zero", seed.copy.parent_path() / "link-to-zero.json", ec);
+  }
   if (seeds.empty()) throw std::runtime_error("no seed files under " + (o.source_dir / "configs").string());
   return seeds;
 }

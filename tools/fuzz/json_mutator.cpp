@@ -60,8 +60,9 @@ Json other_type(std::mt19937_64& rng) {
 }
 
 Json file_reference(std::mt19937_64& rng) {
-  static const std::array<const char*, 8> targets{"/dev/zero", "/dev/null", "/proc/self/status", ".",
-                                                  "missing.json", "../", "/etc/passwd", "fuzz-input.json"};
+  static const std::array<const char*, 10> targets{"/dev/zero", "/dev/null", "/proc/self/status", ".",
+                                                   "missing.json", "../", "/etc/passwd", "fuzz-input.json",
+                                                   "link-loop.json", "link-to-zero.json"};  // links: campaign.cpp
   return Json{{"$file", targets[pick(rng, targets.size())]}};
 }
 
