@@ -5,9 +5,16 @@
 #include <iterator>
 #include <stdexcept>
 
+#include <boost/random/sobol.hpp>
+
 #include "studies/design/random.hpp"
 
 namespace spinfin::studies {
+
+struct SampleSet::SobolPoints {
+  boost::random::sobol sequence;    // 2 d dimensions, at its start; copied and moved per sample
+  std::vector<std::uint64_t> shift;  // one random digital shift (xor) per dimension
+};
 
 SampleSet::SampleSet(std::vector<Parameter> params_in, const DesignSpec& spec, std::uint64_t domain_salt)
     : params_(std::move(params_in)), spec_(spec), salt_(domain_salt) {
@@ -42,6 +49,14 @@ SampleSet::SampleSet(std::vector<Parameter> params_in, const DesignSpec& spec, s
     case DesignType::monte_carlo:
       size_ = spec_.samples;
       break;
+    case DesignType::sobol: {
+      const std::size_t dims = 2 * params.size();
+      size_ = spec_.samples * (params.size() + 2);
+      auto points = std::make_shared<SobolPoints>(SobolPoints{boost::random::sobol(dims), {}});
+      for (std::size_t k = 0; k < dims; ++k) points->shift.push_back(Stream(stream_seed(spec_.seed, k, kSobolDomain ^ salt_)).bits());
+      sobol_ = std::move(points);
+      break;
+    }
   }
 }
 
@@ -86,6 +101,17 @@ std::vector<nlohmann::json> SampleSet::sample(std::uint64_t index) const {
     case DesignType::monte_carlo: {
       Stream s(stream_seed_of(index));
       for (std::size_t d = 0; d < params.size(); ++d) v[d] = params[d].distribution->draw(s.uniform01());
+      break;
+    }
+    case DesignType::sobol: {
+      const std::size_t dims = params.size();
+      const std::uint64_t base = index / (dims + 2), row = index % (dims + 2);
+      boost::random::sobol point = sobol_->sequence;
+      point.seed(base);  // boost's point `base` is the sequence's point base + 1 (the zero point skipped)
+      std::vector<double> u(2 * dims);
+      for (std::size_t k = 0; k < u.size(); ++k)  // 53 bits, centred in their cell: never 0 or 1
+        u[k] = (static_cast<double>((point() ^ sobol_->shift[k]) >> 11) + 0.5) * 0x1p-53;
+      for (std::size_t d = 0; d < dims; ++d) v[d] = params[d].distribution->draw(u[sobol_row_takes_b(row, d) ? dims + d : d]);
       break;
     }
   }

@@ -11,12 +11,19 @@
 //                   (a random permutation per dimension), jittered uniformly inside the stratum,
 //                   mapped through the distribution's inverse CDF
 //   monte_carlo     N independent draws; sample i uses its own stream (seed, i)
+//   sobol           the Saltelli scheme of Sobol' indices: N base points of a Sobol' sequence in
+//                   2 d dimensions (boost::random::sobol, Joe & Kuo direction numbers, the point
+//                   j + 1: the sequence's zero point skipped, each dimension scrambled by a random
+//                   digital shift of the seed), its first d coordinates the matrix A, the last d
+//                   B. Base point j gives the d + 2 consecutive samples j (d + 2) + r: r = 0 is A_j,
+//                   r = 1 is B_j, r = 2 + i is A_j with parameter i taken from B_j (A_B^(i)).
 //
 // Nested (Study::inner): sample i is outer point i / M at inner sample i % M (M inner samples),
 // so the rows of one outer point are consecutive. The inner set is its own SampleSet with its
 // own stream domains: its draws depend on the inner seed and index only, the same for every
 // outer point (common random numbers), and never coincide with outer draws of the same seed.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -42,6 +49,7 @@ inline constexpr int kSamplingScheme = 1;
 inline constexpr std::uint64_t kSampleDomain = 0x5a4d'504c'4553ULL;  // "SAMPLES"
 inline constexpr std::uint64_t kLhsDomain = 0x4c48'5350'4552ULL;     // "LHSPER"
 inline constexpr std::uint64_t kInnerDomain = 0x494e'4e45'5200ULL;   // "INNER"
+inline constexpr std::uint64_t kSobolDomain = 0x534f'424f'4c00ULL;   // "SOBOL": the digital shifts
 
 // The samples of one parameter list under one design spec (one level of a design).
 class SampleSet {
@@ -58,7 +66,12 @@ class SampleSet {
   std::uint64_t size_ = 0;
   std::vector<std::vector<std::uint32_t>> lhs_strata_;         // [dimension][sample] -> stratum
   std::vector<std::pair<std::size_t, std::size_t>> oat_steps_;  // sample-1 -> (parameter, value)
+  struct SobolPoints;                                           // sobol: the sequence and its shifts
+  std::shared_ptr<const SobolPoints> sobol_;
 };
+
+// sobol designs: which matrix row r (0 <= r < d + 2) of a base point takes parameter i from.
+inline bool sobol_row_takes_b(std::uint64_t row, std::size_t parameter) { return row == 1 || row == 2 + parameter; }
 
 class Design {
  public:

@@ -12,6 +12,10 @@ std::unique_ptr<Evaluator> make_shock_evaluator();       // shock_kind.cpp
 std::unique_ptr<Evaluator> make_crossflow_evaluator();   // crossflow_kind.cpp
 std::unique_ptr<Evaluator> make_fins_evaluator();        // fins_kind.cpp
 std::unique_ptr<Evaluator> make_trajectory_evaluator();  // trajectory_kind.cpp
+// Analytic test functions of sensitivity analysis (sensitivity_test_kinds.cpp): `ishigami`
+// (inputs x1, x2, x3, a = 7, b = 0.1; output y) and `sobol_g` (x1 ... x8, a1 ... a8; output y).
+std::unique_ptr<Evaluator> make_ishigami_evaluator();
+std::unique_ptr<Evaluator> make_sobol_g_evaluator();
 // Test-only kind `sleep`: inputs x, sleep_ms (default 0), fail_below (default -inf); outputs
 // x_squared. Sleeps, then throws when x < fail_below, so tests can exercise timing, kills and
 // error capture without physics.

@@ -13,6 +13,8 @@ std::vector<KindInfo> evaluation_kinds() {
       {"trajectory", "6-DOF trajectory of a flight scenario: peak alpha, resonance, lock-in", make_trajectory_evaluator, false},
       {"cone", "Taylor-Maccoll sharp-cone flow at zero incidence", make_cone_evaluator, false},
       {"shock", "weak oblique shock on a wedge", make_shock_evaluator, false},
+      {"ishigami", "Ishigami function, the analytic check of Sobol indices (docs/sensitivity.md)", make_ishigami_evaluator, false},
+      {"sobol_g", "Sobol' g-function of 8 inputs, the analytic check of Sobol indices", make_sobol_g_evaluator, false},
       {"sleep", "test-only trivial evaluator", make_sleep_evaluator, true},
       {"rosenbrock", "test-only analytic problem of the optimizer tests", make_rosenbrock_evaluator, true},
   };

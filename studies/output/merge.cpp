@@ -10,6 +10,7 @@
 #include "studies/output/output_dir.hpp"
 #include "studies/output/output_lock.hpp"
 #include "studies/output/study_record.hpp"
+#include "studies/output/sensitivity_csv.hpp"
 #include "studies/output/summary_csv.hpp"
 #include "studies/spec/json_file.hpp"
 
@@ -146,6 +147,9 @@ MergeSummary merge_outputs(const std::vector<fs::path>& dirs, const fs::path& ou
   summary.rows = expected;
   // A nested study's summary.csv, from the merged rows: the same bytes as a single run's.
   if (merged["study"]["design"].contains("inner")) write_summary_csv(study_of_record(merged, head.dir / kStudyFile), out);
+  // A sobol study's sensitivity.csv, the same way.
+  if (merged["study"]["design"].value("type", "") == "sobol")
+    write_sensitivity_csv(study_of_record(merged, head.dir / kStudyFile), out);
   return summary;
 }
 

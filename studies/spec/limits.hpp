@@ -12,6 +12,9 @@ namespace spinfin::studies {
 inline constexpr std::uint64_t kMaxListValues = 10'000'000;         // one parameter's or CLI option's list
 inline constexpr std::uint64_t kMaxSamples = 1'000'000'000'000;     // one study (a grid, a Monte Carlo design)
 inline constexpr double kMaxTableBytes = 1024.0 * 1024.0 * 1024.0;  // one in-memory table or design: 1 GiB
+// Dimensions of the Sobol' sequence (boost::random::sobol, Joe & Kuo direction numbers): a sobol
+// design of d parameters uses 2 d (its matrices A and B).
+inline constexpr int kMaxSobolDimensions = 3667;
 
 // The number of points from, from + step, ... up to `to` (the end included when the step divides
 // the span to within 1e-9 of a step), or nullopt when step <= 0, to < from, or the count is

@@ -20,14 +20,16 @@ namespace spinfin::studies {
 namespace fs = std::filesystem;
 
 std::vector<std::string> design_type_names() {
-  return {"grid", "zip", "one_at_a_time", "latin_hypercube", "monte_carlo"};
+  return {"grid", "zip", "one_at_a_time", "latin_hypercube", "monte_carlo", "sobol"};
 }
 std::string design_type_name(DesignType t) { return design_type_names()[static_cast<std::size_t>(t)]; }
 std::vector<std::string> distribution_type_names() { return {"uniform", "normal", "truncated_normal", "choice"}; }
 std::string distribution_type_name(DistributionType t) {
   return distribution_type_names()[static_cast<std::size_t>(t)];
 }
-bool is_random(DesignType t) { return t == DesignType::latin_hypercube || t == DesignType::monte_carlo; }
+bool is_random(DesignType t) {
+  return t == DesignType::latin_hypercube || t == DesignType::monte_carlo || t == DesignType::sobol;
+}
 
 double Distribution::quantile(double u) const {
   switch (type) {

@@ -20,7 +20,7 @@
 
 namespace spinfin::studies {
 
-enum class DesignType { grid, zip, one_at_a_time, latin_hypercube, monte_carlo };
+enum class DesignType { grid, zip, one_at_a_time, latin_hypercube, monte_carlo, sobol };
 enum class DistributionType { uniform, normal, truncated_normal, choice };
 enum class ParameterRole { plain, fin_count, fin_layout };
 
@@ -54,7 +54,7 @@ struct Parameter {
 
 struct DesignSpec {
   DesignType type = DesignType::grid;
-  std::uint64_t samples = 0;  // random designs
+  std::uint64_t samples = 0;  // random designs (sobol: base points, N (d + 2) rows)
   std::uint64_t seed = 1;
 };
 

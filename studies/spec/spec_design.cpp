@@ -26,14 +26,14 @@ DesignSpec parse_spec(const nlohmann::json& j, const std::string& ptr, const std
     while (i < names.size() && names[i] != t) ++i;
     if (i == names.size())
       throw SpecError(tptr, "unknown design type '" + t + "' (closest: '" + closest(t, names) +
-                                "'; allowed: grid, zip, one_at_a_time, latin_hypercube, monte_carlo)", &j["type"]);
+                                "'; allowed: grid, zip, one_at_a_time, latin_hypercube, monte_carlo, sobol)", &j["type"]);
     d.type = static_cast<DesignType>(i);
   }
   const std::string sptr = pointer_join(ptr, "samples");
   if (is_random(d.type)) {
     d.samples = count_at(require_key(j, "samples", ptr), sptr, 1);
   } else if (j.contains("samples")) {
-    throw SpecError(sptr, "'samples' is used by latin_hypercube and monte_carlo designs only; a " +
+    throw SpecError(sptr, "'samples' is used by latin_hypercube, monte_carlo and sobol designs only; a " +
                               design_type_name(d.type) + " design's size follows from its values");
   }
   if (j.contains("seed")) d.seed = count_at(j["seed"], pointer_join(ptr, "seed"), 0);
@@ -61,6 +61,20 @@ double level_size(const std::vector<Parameter>& params, const DesignSpec& d, con
     if (auto why = beyond_limit(n, kMaxSamples, 0.0, "grid samples"); !why.empty()) throw SpecError(ptr, why);
     return n;
   }
+  if (d.type == DesignType::sobol) {  // N base points, each d + 2 rows: A, B and A with column i of B
+    const double dims = static_cast<double>(params.size());
+    if (2.0 * dims > kMaxSobolDimensions)
+      throw SpecError(ptr, "a sobol design of " + std::to_string(params.size()) + " parameters needs " +
+                               std::to_string(2 * params.size()) + " Sobol' dimensions, more than the " +
+                               std::to_string(kMaxSobolDimensions) + " its direction numbers cover");
+    const double rows = static_cast<double>(d.samples) * (dims + 2.0);
+    if (auto why = beyond_limit(rows, static_cast<double>(kMaxSamples), 0.0, "samples (N base points x (parameters + 2))");
+        !why.empty()) {
+      const nlohmann::json value = d.samples;
+      throw SpecError("/design/samples", why, &value);
+    }
+    return rows;
+  }
   const double n = static_cast<double>(d.samples);
   const bool lhs = d.type == DesignType::latin_hypercube;
   const double max = lhs ? 4294967295.0 : static_cast<double>(kMaxSamples);  // LHS strata are 32-bit
@@ -84,10 +98,16 @@ DesignSpec parse_design(const nlohmann::json& doc) {
 std::optional<InnerDesign> parse_inner(const nlohmann::json& doc, const ParameterContext& ctx) {
   if (!doc.contains("design") || !doc["design"].contains("inner")) return std::nullopt;
   const nlohmann::json& j = doc["design"]["inner"];
+  if (ctx.design == DesignType::sobol)
+    throw SpecError(kInnerPtr, "a sobol design takes no inner design: its indices are over all of its parameters "
+                               "(put the asymmetries in /parameters)");
   if (j.is_object() && j.contains("inner"))
     throw SpecError(pointer_join(kInnerPtr, "inner"), "an inner design holds no inner design of its own (one level of nesting)");
   InnerDesign in;
   in.design = parse_spec(j, kInnerPtr, {"type", "samples", "seed", "parameters", "quantiles", "worst"});
+  if (in.design.type == DesignType::sobol)
+    throw SpecError(pointer_join(kInnerPtr, "type"), "a sobol design is an outer design only (its indices come from the whole "
+                                                     "study); use monte_carlo or latin_hypercube inside");
   const std::string pptr = pointer_join(kInnerPtr, "parameters");
   const nlohmann::json& params = require_key(j, "parameters", kInnerPtr);
   if (!params.is_array() || params.empty())

@@ -273,7 +273,7 @@ Parameter parse_parameter(const nlohmann::json& j, const std::string& ptr, const
   }
   if (j.contains("distribution"))
     throw SpecError(pointer_join(ptr, "distribution"),
-                    "distributions are used by latin_hypercube and monte_carlo designs, not " + design_type_name(ctx.design));
+                    "distributions are used by latin_hypercube, monte_carlo and sobol designs, not " + design_type_name(ctx.design));
   if (j.contains("values") == j.contains("range"))
     throw SpecError(ptr, "give exactly one of 'values' and 'range'");
   if (j.contains("values")) {

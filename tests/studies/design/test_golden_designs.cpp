@@ -1,4 +1,4 @@
-// Golden random designs (issue 11): the first samples of Monte Carlo and Latin-hypercube designs
+// Golden random designs (issue 11): the first samples of Monte Carlo, Latin-hypercube and sobol designs
 // for fixed seeds, committed in tests/data/golden-designs.json. Every other design test checks
 // properties (bounds, strata, moments) that a per-sample seed off by one, a changed stream
 // domain or another permutation draw would still pass; this one pins the values themselves,
@@ -24,7 +24,7 @@ using nlohmann::json;
 const std::string kGoldenFile = "tests/data/golden-designs.json";
 constexpr std::uint64_t kFirst = 8;
 
-// The designs pinned: every distribution type, both random designs, two seeds.
+// The designs pinned: every distribution type, the three random designs, two seeds.
 std::vector<std::pair<std::string, json>> pinned_studies() {
   const json continuous = json::array(
       {{{"path", "mach"}, {"distribution", {{"type", "normal"}, {"mean", 6.0}, {"std", 1.0}}}},
@@ -35,7 +35,7 @@ std::vector<std::pair<std::string, json>> pinned_studies() {
       {{{"path", "mach"}, {"distribution", {{"type", "choice"}, {"values", {2, 3, 5}}, {"weights", {1, 2, 1}}}}},
        {{"path", "half_angle_deg"}, {"distribution", {{"type", "uniform"}, {"min", 5.0}, {"max", 30.0}}}}});
   std::vector<std::pair<std::string, json>> out;
-  for (const char* type : {"monte_carlo", "latin_hypercube"})
+  for (const char* type : {"monte_carlo", "latin_hypercube", "sobol"})
     for (const auto& [name, params, seed] :
          {std::tuple{"continuous", continuous, 2026}, std::tuple{"discrete", discrete, 1}})
       out.emplace_back(std::string(type) + " " + name,
@@ -86,7 +86,7 @@ TEST(GoldenDesigns, TheDrawsOfFixedSeedsAreTheCommittedOnes) {
       ++compared;
     }
   }
-  EXPECT_EQ(compared, 4 * 3);  // four designs, three fields each
+  EXPECT_EQ(compared, 6 * 3);  // six designs, three fields each
 }
 
 TEST(GoldenDesigns, TheyDifferBetweenSamplesAndSeeds) {
