@@ -10,6 +10,7 @@
 #include "studies/output/output_dir.hpp"
 #include "studies/output/output_lock.hpp"
 #include "studies/output/study_record.hpp"
+#include "studies/output/most_likely_draws.hpp"
 #include "studies/output/sensitivity_csv.hpp"
 #include "studies/output/summary_csv.hpp"
 #include "studies/spec/json_file.hpp"
@@ -150,6 +151,7 @@ MergeSummary merge_outputs(const std::vector<fs::path>& dirs, const fs::path& ou
   // A sobol study's sensitivity.csv, the same way.
   if (merged["study"]["design"].value("type", "") == "sobol")
     write_sensitivity_csv(study_of_record(merged, head.dir / kStudyFile), out);
+  if (const Study s = study_of_record(merged, head.dir / kStudyFile); has_most_likely_draws(s)) write_most_likely_draws(s, out);
   return summary;
 }
 

@@ -18,6 +18,7 @@
 #include "studies/design/design.hpp"
 #include "studies/output/output_dir.hpp"
 #include "studies/output/output_lock.hpp"
+#include "studies/output/most_likely_draws.hpp"
 #include "studies/output/sensitivity_csv.hpp"
 #include "studies/output/summary_csv.hpp"
 #include "studies/design/random.hpp"
@@ -218,6 +219,7 @@ RunSummary run_study(const Study& study, const RunOptions& options, ProgressSink
   s.not_ok += out.resumed_not_ok();  // the whole slice's count, as a single run would report
   if (design.nested() && !options.shard.sharded()) write_summary_csv(study, options.out_dir);  // merge does shards'
   if (study.design.type == DesignType::sobol && !options.shard.sharded()) write_sensitivity_csv(study, options.out_dir);
+  if (has_most_likely_draws(study) && !options.shard.sharded()) write_most_likely_draws(study, options.out_dir);
   if (s.cache.evictions > 0) out.note_cache_evictions(s.cache);
   progress.finish(end - first, s.not_ok);
   return s;

@@ -46,6 +46,30 @@ double Distribution::quantile(double u) const {
   return mean;
 }
 
+double Distribution::standard_normal(const nlohmann::json& value) const {
+  if (type == DistributionType::choice) {
+    for (std::size_t k = 0; k < choices.size(); ++k)
+      if (choices[k] == value) return normal_quantile(0.5 * ((k == 0 ? 0.0 : cumulative[k - 1]) + cumulative[k]));
+    return std::nan("");
+  }
+  if (!value.is_number()) return std::nan("");
+  const double x = value.get<double>();
+  double p = 0.0;
+  switch (type) {
+    case DistributionType::normal: return (x - mean) / std;
+    case DistributionType::uniform: p = (x - min) / (max - min); break;
+    case DistributionType::truncated_normal: {
+      const double lo = normal_cdf((min - mean) / std), hi = normal_cdf((max - mean) / std);
+      p = (normal_cdf((x - mean) / std) - lo) / (hi - lo);
+      break;
+    }
+    case DistributionType::choice: break;
+  }
+  if (!(p >= 0.0 && p <= 1.0)) return std::nan("");
+  // The ends of the support map to +-8.3 sigma (the 53-bit cells a draw can reach), not infinity.
+  return normal_quantile(std::clamp(p, 0x1p-54, 1.0 - 0x1p-54));
+}
+
 nlohmann::json Distribution::draw(double u) const {
   if (type != DistributionType::choice) return quantile(u);
   const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), u);

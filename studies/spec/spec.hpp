@@ -41,6 +41,11 @@ struct Distribution {
   // The sample value at u: quantile(u) as a JSON number, or for a choice the value whose
   // cumulative interval holds u (so LHS strata spread over the choices in their proportions).
   nlohmann::json draw(double u) const;
+  // The value in standard-normal space, z = Phi^-1(F(value)) (the Rosenblatt transform of one
+  // independent input; a normal's z is (x - mean) / std itself): how unlikely a draw is, for the
+  // most likely failure draw of reliability analysis (Hasofer & Lind 1974). A choice takes the
+  // middle of its value's probability interval; a value outside the distribution is NaN.
+  double standard_normal(const nlohmann::json& value) const;
 };
 
 struct Parameter {

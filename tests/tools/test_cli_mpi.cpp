@@ -74,6 +74,20 @@ TEST(CliMpi, StudyOnOneToFourRanksIsByteIdenticalToTheSerialRun) {
   }
 }
 
+TEST(CliMpi, ASobolStudyOnTwoRanksWritesTheSerialSensitivityIndices) {
+  TempDir dir("mpi-sobol");
+  write_text(dir.path() / "s.json", R"({"kind": "ishigami", "design": {"type": "sobol", "samples": 128, "seed": 2},
+    "parameters": [{"path": "x1", "distribution": {"type": "uniform", "min": -3.14, "max": 3.14}},
+                   {"path": "x2", "distribution": {"type": "uniform", "min": -3.14, "max": 3.14}},
+                   {"path": "x3", "distribution": {"type": "uniform", "min": -3.14, "max": 3.14}}]})");
+  ASSERT_EQ(run_cli("study " + (dir / "s.json") + " --quiet --out " + (dir / "serial")).exit_code, 0);
+  const auto r = mpirun(2, "study " + (dir / "s.json") + " --quiet --threads 1 --out " + (dir / "mpi"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(dir.path() / "mpi/results.csv"), slurp(dir.path() / "serial/results.csv"));
+  EXPECT_EQ(slurp(dir.path() / "mpi/sensitivity.csv"), slurp(dir.path() / "serial/sensitivity.csv"));
+  EXPECT_FALSE(slurp(dir.path() / "serial/sensitivity.csv").empty());
+}
+
 TEST(CliMpi, AKilledRankEndsTheJobNonZeroAndTheFolderResumes) {
   enable_test_evaluators();
   TempDir dir("mpi-killed");

@@ -49,6 +49,35 @@ void BM_StudyOverhead(benchmark::State& state) {
 }
 BENCHMARK(BM_StudyOverhead)->Args({100000, 1})->Args({100000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The random designs' own cost (issue 28): a whole run_study of the Ishigami function (about
+// 50 ns an evaluation) over 5 parameters, 140,000 rows, as Monte Carlo (arg 0) or as a sobol
+// design of 20,000 base points (arg 1, the same row count): the difference per row is what the
+// Sobol' points cost against per-row streams; sensitivity.csv (1000 bootstrap resamples) is
+// included in the sobol run.
+void BM_StudyOverheadRandomDesign(benchmark::State& state) {
+  const bool sobol = state.range(0) == 1;
+  json params = json::array();
+  for (const char* p : {"x1", "x2", "x3", "a", "b"})
+    params.push_back({{"path", p}, {"distribution", {{"type", "uniform"}, {"min", -3.14}, {"max", 3.14}}}});
+  const st::Study study = st::parse_study({{"kind", "ishigami"}, {"parameters", params},
+                                           {"design", {{"type", sobol ? "sobol" : "monte_carlo"},
+                                                       {"samples", sobol ? 20000 : 140000}, {"seed", 1}}}});
+  const auto dir = std::filesystem::temp_directory_path() / ("spinfin-bench-design-" + std::to_string(::getpid()));
+  st::NullProgress quiet;
+  st::RunOptions o;
+  o.threads = 1;
+  o.out_dir = dir;
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::filesystem::remove_all(dir);
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(st::run_study(study, o, quiet));
+  }
+  std::filesystem::remove_all(dir);
+  state.SetItemsProcessed(state.iterations() * 140000);
+}
+BENCHMARK(BM_StudyOverheadRandomDesign)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // The batch API an optimizer uses: evaluate prepared sample documents, rows in memory.
 void BM_EvaluateBatch(benchmark::State& state) {
   const st::Study study = trivial_study(1);

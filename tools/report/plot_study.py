@@ -105,7 +105,13 @@ def study_figures(study, requested, choice):
         (pictures.nested_figures(plt, study) if study.summary else pictures.lock_in_grid_figures(plt, study))
     if answer:
         return answer
-    if study.design in ("monte_carlo", "latin_hypercube"):
+    if study.design == "sobol" and not requested and os.path.exists(os.path.join(study.folder, "sensitivity.csv")):
+        import sensitivity_figure as sf
+        # study.json lists every selected output; fewer than the study has: the user named them.
+        declared = study.declared_outputs if len(study.declared_outputs) < len(study.outputs) else []
+        figures = [("", lambda: sf.sensitivity_figure(plt, study, sf.Sensitivity(study.folder), declared, notes, label), notes)]
+        return figures + [("samples", lambda: sampled_figure(plt, study, outputs[:MAX_PANELS], notes), notes)]
+    if study.design in ("monte_carlo", "latin_hypercube", "sobol"):
         return [("", lambda: sampled_figure(plt, study, outputs[:MAX_PANELS], notes), notes)]
     varied = [p for p in study.parameters if len(t.distinct(p)) > 1]
     numeric = sorted([p for p in varied if p in t.num], key=lambda p: -len(t.distinct(p)))

@@ -136,6 +136,7 @@ class Study:
         self.parameters = [n for n in names if n in header]
         self.parameters += [n for n in self.inner_parameters if n in header and n not in self.parameters]
         declared_outputs = [o for o in spec.get("outputs", []) if o in header]
+        self.declared_outputs = declared_outputs
         if not self.parameters and declared_outputs:  # no parameter names: what is not an output
             self.parameters = [h for h in header if h not in set(declared_outputs) | {"sample", "status", "message"}]
         fixed = set(self.parameters) | {"sample", "status", "message", "outer_sample", "inner_sample"}

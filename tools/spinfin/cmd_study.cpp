@@ -1,16 +1,19 @@
 // `spinfin study STUDY.json --out DIR ...` and `spinfin merge DIR... --out DIR`: trade studies.
 // The work is in studies/ (run_study, merge_outputs); this file only maps options onto it.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "studies/output/merge.hpp"
+#include "studies/output/most_likely_draws.hpp"
 #include "studies/output/output_dir.hpp"
 #include "studies/run/distributed.hpp"
 #include "studies/run/progress.hpp"
 #include "studies/run/runner.hpp"
+#include "studies/spec/json_file.hpp"
 #include "studies/spec/notice.hpp"
 #include "studies/spec/spec.hpp"
 #include "tools/spinfin/cli_common.hpp"
@@ -75,6 +78,10 @@ void register_study(CLI::App& app) {
       if (s.resumed) std::cerr << " (" << s.resumed << " from the earlier run)";
       if (s.not_ok) std::cerr << ", " << s.not_ok << " with a status other than ok";
       std::cerr << '\n';
+      if (studies::has_most_likely_draws(study) && !run.shard.sharded())
+        for (const std::string& line : studies::most_likely_draw_lines(studies::read_ordered_json_file(
+                 std::filesystem::path(o->out_dir) / studies::kMostLikelyDrawsFile, "")))
+          std::cerr << line << '\n';
     }
   });
 }
