@@ -448,6 +448,7 @@ FlightResult fly(const FlightConfig& cfg, const AeroModel& aero, const Atmospher
     out.status = Status::error;
     out.message += (out.message.empty() ? "" : "; ") + balance_error;
   }
+  out.validity = outcome_validity(out.rows, out.summary, out.status, !balance_error.empty());
   if (out.status != Status::ok) out.message = flight_message(out, out.message);
   return out;
 }

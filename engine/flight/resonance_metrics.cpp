@@ -76,20 +76,35 @@ ResonanceSummary resonance_summary(const std::vector<ResonanceSample>& s,
   ResonanceSummary r;
   r.lock_in_margin = 1.0 / o.band;  // no sample with a critical spin: as far as the score goes
   if (s.empty()) return r;
+  const std::size_t none = s.size();
+  std::size_t capture = none, last_in = none, past_limit = none, diverged = none;
+  const bool growth = o.alpha_growth_factor > 0.0;
   double stretch = 0.0;  // pitch cycles in the current unbroken in-resonance stretch
   for (std::size_t k = 0; k < s.size(); ++k) {
     const ResonanceSample& x = s[k];
     if (x.alpha_total > r.peak_alpha) {
       r.peak_alpha = x.alpha_total;
       r.peak_alpha_time_s = x.time_s;
+      r.peak_alpha_sample = k;
     }
-    r.max_fin_normal_force_N = std::max(r.max_fin_normal_force_N, x.fin_normal_force_N);
+    if (past_limit == none && x.alpha_total >= o.alpha_divergence_limit) past_limit = k;
+    if (diverged == none && (x.alpha_total >= o.alpha_divergence_limit ||
+                             (growth && x.alpha_total > o.alpha_growth_factor * reference_alpha)))
+      diverged = k;
+    if (x.fin_normal_force_N > r.max_fin_normal_force_N) {
+      r.max_fin_normal_force_N = x.fin_normal_force_N;
+      r.max_fin_normal_force_time_s = x.time_s;
+      r.max_fin_normal_force_sample = k;
+    }
     const double score = lock_in_score(s, k, o.band);
     if (score < r.lock_in_margin) {
       r.lock_in_margin = score;
       r.lock_in_margin_time_s = x.time_s;
+      r.lock_in_margin_sample = k;
     }
+    if (capture == none && score < 0.0) capture = k;
     const bool in = in_resonance(x.spin, x.critical_spin, o.band);
+    if (in) last_in = k;
     // Half of each adjacent interval belongs to this sample.
     const double before = k > 0 ? 0.5 * (x.time_s - s[k - 1].time_s) : 0.0;
     const double after = k + 1 < s.size() ? 0.5 * (s[k + 1].time_s - x.time_s) : 0.0;
@@ -103,9 +118,13 @@ ResonanceSummary resonance_summary(const std::vector<ResonanceSample>& s,
   }
   r.lock_in = r.lock_in_margin < 0.0;
   r.recovered = recovered(s, o, r.peak_alpha);
-  r.alpha_divergence = r.peak_alpha >= o.alpha_divergence_limit ||
-                       (o.alpha_growth_factor > 0.0 &&
-                        r.peak_alpha > o.alpha_growth_factor * reference_alpha);
+  r.alpha_divergence = diverged != none;
+  const std::size_t end = s.size() - 1;
+  const auto at = [&](std::size_t k) { return Decision{k, s[k].time_s}; };
+  // A pass is decided when the spin leaves the band for good: the sample after the last one in it.
+  r.lock_in_decided = at(r.lock_in ? capture : (last_in < end ? last_in + 1 : end));
+  r.alpha_divergence_decided = at(r.alpha_divergence ? diverged : end);
+  r.recovered_decided = at(!r.recovered && past_limit != none ? past_limit : end);
   r.final_spin_rad_s = s.back().spin;
   r.final_spin_hz = s.back().spin / (2.0 * std::numbers::pi);
   return r;

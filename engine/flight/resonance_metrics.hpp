@@ -36,6 +36,17 @@
 //               also sets it when the alpha-limit event stopped the flight.
 //  max_fin_normal_force_N  largest single-fin normal force q S |CN_fin| sampled.
 //  final_spin   body roll rate p at the last sample (rad/s; Hz = p / 2 pi).
+//
+// When each outcome was decided (the sample after which no later sample can change it):
+//  lock_in true          the first sample whose score is < 0 (the capture).
+//  lock_in false         the first sample after the last in-resonance sample (the spin left the
+//                        band for good); the last sample when never in resonance or still in it.
+//  alpha_divergence true the first sample past the limit or the growth criterion.
+//  alpha_divergence false, recovered true, recovered false when alpha stayed below the limit
+//                        the last sample (the whole flight says it).
+//  recovered false when alpha passed the limit   the first sample at or past the limit.
+// Peak values (peak_alpha, lock_in_margin, max_fin_normal_force) are decided at their own sample.
+#include <cstddef>
 #include <vector>
 
 
@@ -70,17 +81,28 @@ struct ResonanceSample {
   RollBalance roll_balance;    // evaluated in the band (fly() does), else not
 };
 
+// The sample at which an outcome was decided (above), and its time.
+struct Decision {
+  std::size_t sample = 0;
+  double time_s = 0.0;
+};
+
 struct ResonanceSummary {
   double peak_alpha = 0.0;  // rad
   double peak_alpha_time_s = 0.0;
+  std::size_t peak_alpha_sample = 0;
   double time_in_resonance_s = 0.0;
   double longest_resonance_cycles = 0.0;
   bool lock_in = false;
   double lock_in_margin = 0.0;         // see above; finite
   double lock_in_margin_time_s = 0.0;  // the sample where the score is smallest
+  std::size_t lock_in_margin_sample = 0;
   bool recovered = false;
   bool alpha_divergence = false;
+  Decision lock_in_decided, alpha_divergence_decided, recovered_decided;
   double max_fin_normal_force_N = 0.0;
+  double max_fin_normal_force_time_s = 0.0;
+  std::size_t max_fin_normal_force_sample = 0;
   double final_spin_rad_s = 0.0;
   double final_spin_hz = 0.0;
 };

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "engine/core/status.hpp"
+#include "engine/flight/outcome_validity.hpp"
 #include "engine/flight/resonance_metrics.hpp"
 
 namespace spinfin::flight {
@@ -73,6 +74,8 @@ struct FlightResult {
   // non-finite); error (a model threw); otherwise the most severe aerodynamic row status
   // (status_severity, the earliest on a tie), ok when none. docs/resonance-metrics.md.
   Status status = Status::ok;
+  // The status of the flight up to the moment each outcome was decided (outcome_validity.hpp).
+  OutcomeValidity validity;
   // Empty when ok; otherwise which row statuses, in how many rows and when, then
   // "termination: <name>" (and the exception text of a model error).
   std::string message;

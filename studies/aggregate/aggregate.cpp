@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "studies/aggregate/outcome_trust.hpp"
+
 namespace spinfin::studies {
 
 ProportionInterval wilson_interval(std::uint64_t successes, std::uint64_t trials, double z) {
@@ -29,14 +31,16 @@ SampleStats aggregate_rows(const std::vector<Row>& rows, const std::vector<Outpu
     if (!(q >= 0.0 && q <= 1.0)) throw std::invalid_argument("aggregate: quantile " + std::to_string(q) + " outside [0, 1]");
   std::optional<std::size_t> worst_column;
   for (std::size_t c = 0; c < columns.size(); ++c)
-    if (columns[c].name == options.worst_output && !columns[c].boolean) worst_column = c;
+    if (columns[c].name == options.worst_output && columns[c].numeric()) worst_column = c;
   if (!options.worst_output.empty() && !worst_column)
     throw std::invalid_argument("aggregate: worst output '" + options.worst_output + "' is not a numeric column");
 
   SampleStats a;
   a.samples = rows.size();
   std::vector<std::vector<double>> values(columns.size());
-  std::vector<std::uint64_t> yes(columns.size(), 0), yes_ok(columns.size(), 0), valued(columns.size(), 0);
+  std::vector<std::uint64_t> yes(columns.size(), 0), yes_ok(columns.size(), 0), valued(columns.size(), 0),
+      valued_ok(columns.size(), 0);
+  const auto status_columns = decision_status_columns(columns);
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const Row& row = rows[r];
     if (!counts_in_aggregate(row.status)) continue;
@@ -46,12 +50,12 @@ SampleStats aggregate_rows(const std::vector<Row>& rows, const std::vector<Outpu
     for (std::size_t c = 0; c < columns.size(); ++c) {
       const double v = row.values[c];
       if (!std::isfinite(v)) continue;
-      if (!columns[c].boolean) {
-        values[c].push_back(v);
-        continue;
-      }
+      if (columns[c].numeric()) values[c].push_back(v);
+      if (!columns[c].boolean) continue;
+      const bool trusted = decided_ok(row, status_columns, c);
       ++valued[c];
-      if (v != 0.0) ++yes[c], yes_ok[c] += ok ? 1 : 0;
+      valued_ok[c] += trusted ? 1 : 0;
+      if (v != 0.0) ++yes[c], yes_ok[c] += trusted ? 1 : 0;
     }
     if (worst_column) {
       const double v = row.values[*worst_column];
@@ -62,12 +66,13 @@ SampleStats aggregate_rows(const std::vector<Row>& rows, const std::vector<Outpu
   for (std::size_t c = 0; c < columns.size(); ++c) {
     if (columns[c].boolean) {
       OutcomeStats o;
-      o.count = yes[c], o.count_ok = yes_ok[c], o.trials = valued[c];
+      o.count = yes[c], o.count_ok = yes_ok[c], o.trials = valued[c], o.decided_ok = valued_ok[c];
       if (o.trials > 0)
         o.probability = static_cast<double>(o.count) / static_cast<double>(o.trials), o.interval = wilson_interval(o.count, o.trials);
       a.outcomes.push_back(o);
       continue;
     }
+    if (!columns[c].numeric()) continue;
     NumberStats s;
     std::vector<double>& v = values[c];
     s.count = v.size();

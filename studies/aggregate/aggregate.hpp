@@ -6,11 +6,12 @@
 //
 // Which rows count: every flown row, i.e. every status but `error` and `not_converged` (no
 // complete flight). Rows flagged by an aerodynamic status (`leeward_expansion_limit`,
-// `outside_table`, ...) count, and are counted apart (`flagged`, and per outcome `count_ok`): a
-// flag is most often met after the outcome that caused it (a locked-in flight whose incidence
-// grows past the leeward expansion limit), so leaving flagged rows out would condition the
-// probability on the outcome itself (measured on configs/studies/lock-in-probability.json:
-// P(lock-in) over its ok rows alone is 1 at most outer points where 40 of 48 rows are flagged).
+// `outside_table`, ...) count, and are counted apart (`flagged`): a flag is most often met after
+// the outcome that caused it (a locked-in flight whose incidence grows past the leeward expansion
+// limit), so leaving flagged rows out would condition the probability on the outcome itself
+// (measured on configs/studies/lock-in-probability.json: P(lock-in) over its ok rows alone is 1
+// at most outer points where 40 of 48 rows are flagged). Per outcome, `decided_ok` counts the
+// rows whose outcome was decided in valid flow (its own status, outcome_trust.hpp).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -56,23 +57,24 @@ struct NumberStats {
 constexpr bool counts_in_aggregate(Status s) { return s != Status::error && s != Status::not_converged; }
 
 struct OutcomeStats {
-  std::uint64_t count = 0;     // counted rows where the outcome is true
-  std::uint64_t count_ok = 0;  // of these, rows with status ok
-  std::uint64_t trials = 0;    // counted rows with a value for the outcome
+  std::uint64_t count = 0;       // counted rows where the outcome is true
+  std::uint64_t count_ok = 0;    // of these, rows where it was decided in valid flow
+  std::uint64_t trials = 0;      // counted rows with a value for the outcome
+  std::uint64_t decided_ok = 0;  // of these, rows where it was decided in valid flow (true or false)
   double probability = kNoValue;
   ProportionInterval interval;  // meaningless when trials is 0
 };
 
 struct SampleStats {
   std::uint64_t samples = 0, ok = 0, flagged = 0;  // all rows; status ok; counted but not ok
-  std::vector<NumberStats> numbers;    // per non-boolean column, in column order
+  std::vector<NumberStats> numbers;    // per numeric column (OutputColumn::numeric), in column order
   std::vector<OutcomeStats> outcomes;  // per boolean column, in column order
   std::optional<std::uint64_t> worst;  // position in `rows` of the worst counted row (first on a tie)
 };
 
 // `columns` describes rows[k].values (same length and order): the evaluator's outputs for rows of
 // evaluate_batch, the study's selected outputs for rows read back from results.csv.
-// Throws std::invalid_argument when worst_output is not a non-boolean column or a quantile is
+// Throws std::invalid_argument when worst_output is not a numeric column or a quantile is
 // outside [0, 1].
 SampleStats aggregate_rows(const std::vector<Row>& rows, const std::vector<OutputColumn>& columns,
                          const AggregateOptions& options);

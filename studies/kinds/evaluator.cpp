@@ -46,3 +46,13 @@ double number_input(const nlohmann::json& sample, const std::string& key, std::o
 }
 
 }  // namespace spinfin::studies
+
+namespace spinfin::studies {
+
+std::optional<Status> status_of_value(double v) {
+  for (const Status s : all_statuses)
+    if (status_value(s) == v) return s;
+  return std::nullopt;
+}
+
+}  // namespace spinfin::studies

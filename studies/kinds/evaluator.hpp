@@ -53,7 +53,19 @@ struct OutputColumn {
   // May be empty with status ok: no value applies to this sample (entropy_swallowed_fraction of
   // a flight on linear aerodynamics). Other outputs must have a value when the status is ok.
   bool optional = false;
+  // A validity status in the vocabulary of the row's `status` (lock_in_status: the validity of
+  // the flight when its lock-in was decided): the evaluator's value is status_value(s), the CSV
+  // cell the status name. The status of outcome X, when a kind has one, is the column X_status
+  // (studies/aggregate/outcome_trust.hpp).
+  bool status = false;
+  // A number (neither a yes/no outcome nor a status): what statistics and optimizers may use.
+  bool numeric() const { return !boolean && !status; }
 };
+
+// A status output's value (OutputColumn::status) and back: the enumerator as a number, none for a
+// value that is no status.
+inline double status_value(Status s) { return static_cast<double>(static_cast<int>(s)); }
+std::optional<Status> status_of_value(double v);
 
 struct Row {
   std::vector<double> values;  // one per Evaluator::outputs(), NaN = no value (written empty);

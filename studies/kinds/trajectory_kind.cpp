@@ -17,6 +17,12 @@ namespace spinfin::studies {
 
 namespace {
 
+OutputColumn status_column(const char* name, const char* description) {
+  OutputColumn c{name, description};
+  c.status = true;
+  return c;
+}
+
 class TrajectoryEvaluator final : public Evaluator {
  public:
   std::string kind() const override { return "trajectory"; }
@@ -84,7 +90,21 @@ class TrajectoryEvaluator final : public Evaluator {
             {"entropy_swallowed_fraction", "entropy-layer fraction swallowed at the fin station that the fin table assumes at the row of peak incidence (empty: linear aerodynamics)", false, true},
             {"recovered", "entered resonance, left it, and alpha decayed", true},
             {"lock_in_margin", "> 0: the roll drive carries the spin through resonance, < 0: captured "
-                               "(docs/resonance-metrics.md)"}};
+                               "(docs/resonance-metrics.md)"},
+            // When each outcome and peak was decided, and the validity of the flight up to then
+            // (docs/resonance-metrics.md, "Validity per outcome"); `status` is the whole flight's.
+            {"lock_in_time_s", "time the lock-in was decided: the capture, or the spin leaving the band for good, s"},
+            status_column("lock_in_status", "validity of the flight up to lock_in_time_s"),
+            {"alpha_divergence_time_s", "time alpha_divergence was decided: the first row past the criterion, else the end, s"},
+            status_column("alpha_divergence_status", "validity of the flight up to alpha_divergence_time_s"),
+            {"recovered_time_s", "time recovered was decided: the first row past the divergence limit, else the end, s"},
+            status_column("recovered_status", "validity of the flight up to recovered_time_s"),
+            {"peak_alpha_time_s", "time of the peak incidence, s"},
+            status_column("peak_alpha_status", "validity of the flight up to peak_alpha_time_s"),
+            {"lock_in_margin_time_s", "time of the smallest lock-in score, s"},
+            status_column("lock_in_margin_status", "validity of the flight up to lock_in_margin_time_s"),
+            {"max_fin_normal_force_time_s", "time of the peak fin normal force, s"},
+            status_column("max_fin_normal_force_status", "validity of the flight up to max_fin_normal_force_time_s")};
   }
 
   Row evaluate(const nlohmann::json& sample, SampleContext& ctx) const override {
@@ -97,11 +117,18 @@ class TrajectoryEvaluator final : public Evaluator {
     });
     const double swallowed = peak != f.rows.end() && peak->entropy_swallowed_fraction ? *peak->entropy_swallowed_fraction : kNoValue;
     Row r;
+    const flight::OutcomeValidity& v = f.validity;
     r.values = {rad_to_deg(m.peak_alpha), m.time_in_resonance_s, m.lock_in ? 1.0 : 0.0,
                 m.alpha_divergence ? 1.0 : 0.0, m.final_spin_hz, m.max_fin_normal_force_N, f.final_time_s,
-                swallowed, m.recovered ? 1.0 : 0.0, m.lock_in_margin};
-    for (double& v : r.values)
-      if (!std::isfinite(v)) v = kNoValue;
+                swallowed, m.recovered ? 1.0 : 0.0, m.lock_in_margin,
+                m.lock_in_decided.time_s, status_value(v.lock_in),
+                m.alpha_divergence_decided.time_s, status_value(v.alpha_divergence),
+                m.recovered_decided.time_s, status_value(v.recovered),
+                m.peak_alpha_time_s, status_value(v.peak_alpha),
+                m.lock_in_margin_time_s, status_value(v.lock_in_margin),
+                m.max_fin_normal_force_time_s, status_value(v.max_fin_normal_force)};
+    for (double& x : r.values)
+      if (!std::isfinite(x)) x = kNoValue;
     r.status = f.status;
     r.message = f.message;
     return r;

@@ -4,6 +4,7 @@
 
 #include "spinfin/version.hpp"
 #include "studies/aggregate/aggregate.hpp"
+#include "studies/aggregate/outcome_trust.hpp"
 #include "studies/design/design.hpp"
 #include "studies/optimize/optimization_parts.hpp"
 #include "studies/output/csv.hpp"
@@ -26,17 +27,23 @@ Json variables_json(const OptimizerSettings& s, const std::vector<double>& x) {
 }
 
 // How many of `rows` locked in, when the kind has a lock_in output: {any, samples, of,
-// probability, wilson_95}.
+// probability, wilson_95, decided_ok (rows whose lock-in, true or false, was decided in valid
+// flow: studies/aggregate/outcome_trust.hpp)}.
 std::optional<Json> lock_in_json(const OptimizationSpec& spec, const std::vector<Row>& rows) {
   const auto outputs = spec.evaluator->outputs();
   for (std::size_t k = 0; k < outputs.size(); ++k) {
     if (outputs[k].name != "lock_in") continue;
-    std::uint64_t locked = 0;
-    for (const Row& row : rows) locked += row.values[k] > 0.5 ? 1 : 0;
+    std::uint64_t locked = 0, decided_ok = 0;
+    const auto status_columns = decision_status_columns(outputs);
+    for (const Row& row : rows) {
+      locked += row.values[k] > 0.5 ? 1 : 0;
+      decided_ok += studies::decided_ok(row, status_columns, k) ? 1 : 0;
+    }
     if (rows.empty()) return std::nullopt;
     const ProportionInterval w = wilson_interval(locked, rows.size());
     return Json{{"any", locked > 0}, {"samples", locked}, {"of", rows.size()},
-                {"probability", static_cast<double>(locked) / static_cast<double>(rows.size())}, {"wilson_95", {w.low, w.high}}};
+                {"probability", static_cast<double>(locked) / static_cast<double>(rows.size())}, {"wilson_95", {w.low, w.high}},
+                {"decided_ok", decided_ok}};
   }
   return std::nullopt;
 }
@@ -56,7 +63,10 @@ void add_samples(const OptimizationSpec& spec, const StudyProblem& problem, cons
     Json w = {{"index", i}, {"parameters", Json::object()}, {"outputs", Json::object()}};
     for (std::size_t p = 0; p < spec.samples->parameters.size(); ++p)
       w["parameters"][spec.samples->parameters[p].column] = Json::parse(s.values[i][p].dump());
-    for (std::size_t k = 0; k < outputs.size(); ++k) w["outputs"][outputs[k].name] = number(s.rows[i].values[k]);
+    for (std::size_t k = 0; k < outputs.size(); ++k) {
+      const auto status = outputs[k].status ? status_of_value(s.rows[i].values[k]) : std::nullopt;
+      w["outputs"][outputs[k].name] = status ? Json(std::string(status_name(*status))) : number(s.rows[i].values[k]);
+    }
     w["status"] = status_name(s.rows[i].status);
     w["message"] = s.rows[i].message;
     j["worst_sample"] = w;

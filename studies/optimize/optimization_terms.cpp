@@ -43,6 +43,9 @@ std::size_t add_term(const nlohmann::json& j, const std::string& ptr, const std:
   if (std::find(names.begin(), names.end(), t.output) == names.end())
     throw SpecError(out_ptr, "kind '" + s.kind + "' has no output '" + t.output + "' (closest: '" +
                                  closest(t.output, names) + "'; design outputs: fin_area_m2, fin_area_fraction)", &j[output_key]);
+  if (t.design == DesignOutput::none && outputs[t.output_index].status)
+    throw SpecError(out_ptr, "'" + t.output + "' is a status (the validity of an outcome, not a number): name the "
+                             "output it qualifies", &j[output_key]);
   if (t.design != DesignOutput::none) {
     try {
       (void)design_output_value(t.design, s.base);

@@ -18,16 +18,18 @@ std::string unit_of_column(const std::string& name) {
   for (const auto& [suffix, unit] : kSuffixes)
     if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
       return std::string(unit);
-  if (name == "status" || name == "message") return "";
+  if (name == "status" || name == "message" || name.ends_with("_status")) return "";
   return "-";
 }
 
 nlohmann::ordered_json column_units(const Study& study) {
-  std::vector<std::string> inputs, outcomes;
+  std::vector<std::string> inputs, outcomes, statuses;
   for (const Parameter* p : study.sample_parameters()) inputs.push_back(p->column);
   if (study.evaluator)
-    for (const OutputColumn& o : study.selected_outputs())
+    for (const OutputColumn& o : study.selected_outputs()) {
       if (o.boolean) outcomes.push_back(o.name);
+      if (o.status) statuses.push_back(o.name);
+    }
   const auto has = [](const std::vector<std::string>& v, const std::string& x) {
     return std::find(v.begin(), v.end(), x) != v.end();
   };
@@ -35,7 +37,7 @@ nlohmann::ordered_json column_units(const Study& study) {
   for (const std::string& c : study.columns()) {
     std::string role = "output";
     if (c == "sample" || c == "outer_sample" || c == "inner_sample") role = "index";
-    else if (c == "status" || c == "message") role = "status";
+    else if (c == "status" || c == "message" || has(statuses, c)) role = "status";
     else if (has(inputs, c)) role = "input";
     else if (has(outcomes, c)) role = "outcome";
     const bool counted = role == "index";

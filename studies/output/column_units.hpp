@@ -2,7 +2,8 @@
 // study.json's "column_units": per column of results.csv its role (what the column is) and the
 // unit its name carries (every column name ends in its unit: docs/names.md), so a reader need not
 // parse names. Roles: "index" (sample, outer_sample, inner_sample), "input" (a parameter),
-// "output", "outcome" (a yes/no output: true / false), "status" (status, message).
+// "output", "outcome" (a yes/no output: true / false), "status" (status, message, and the
+// validity of an outcome at its decision: lock_in_status, ...).
 #include <string>
 
 #include <nlohmann/json.hpp>

@@ -70,6 +70,8 @@ void append_row(std::string& out, std::uint64_t index, const std::vector<nlohman
     if (k >= row.values.size()) continue;
     if (k < outputs.size() && outputs[k].boolean) {
       if (std::isfinite(row.values[k])) out += row.values[k] != 0.0 ? "true" : "false";
+    } else if (k < outputs.size() && outputs[k].status) {
+      if (const auto s = status_of_value(row.values[k])) out.append(status_name(*s));
     } else {
       append_number(out, row.values[k]);
     }
@@ -110,6 +112,27 @@ std::string csv_unquote(std::string_view field) {
 bool leading_index(std::string_view line, std::uint64_t& index) {
   const auto r = std::from_chars(line.data(), line.data() + line.size(), index);
   return r.ec == std::errc() && r.ptr != line.data() && (r.ptr == line.data() + line.size() || *r.ptr == ',');
+}
+
+Row read_row(std::string_view line, std::size_t first_output, const std::vector<OutputColumn>& outputs) {
+  const std::vector<std::string_view> fields = csv_fields(line);
+  const auto field = [&](std::size_t k) { return k < fields.size() ? fields[k] : std::string_view(); };
+  Row r;
+  for (std::size_t k = 0; k < outputs.size(); ++k) {
+    const std::string_view cell = field(first_output + k);
+    double v = kNoValue;
+    if (outputs[k].boolean) {
+      if (cell == "true") v = 1.0;
+      else if (cell == "false") v = 0.0;
+    } else if (outputs[k].status) {
+      if (const auto s = status_named(cell)) v = status_value(*s);
+    } else if (!cell.empty()) {
+      std::from_chars(cell.data(), cell.data() + cell.size(), v);
+    }
+    r.values.push_back(v);
+  }
+  r.status = status_named(field(first_output + outputs.size())).value_or(Status::error);
+  return r;
 }
 
 }  // namespace spinfin::studies

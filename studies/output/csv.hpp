@@ -23,10 +23,17 @@ void append_text(std::string& out, std::string_view text);     // quoted when it
 std::string csv_header(const std::vector<std::string>& columns);
 
 // One row: sample index, parameter values, the selected outputs (`output_indices` into `outputs`,
-// the evaluator's columns; boolean ones as true / false), status, message; ends in '\n'.
+// the evaluator's columns; boolean ones as true / false, status ones by name), status, message;
+// ends in '\n'.
 void append_row(std::string& out, std::uint64_t index, const std::vector<nlohmann::json>& values,
                 const Row& row, const std::vector<OutputColumn>& outputs,
                 const std::vector<std::size_t>& output_indices);
+
+// A results.csv line back as a Row of `outputs` (the study's selected outputs, whose cells start at
+// field `first_output`): numbers read back to the doubles written (shortest round-trip form),
+// true / false as 1 / 0, status cells as status_value, empty cells NaN; the row status from the
+// field after the outputs (`error` when it is no status name).
+Row read_row(std::string_view line, std::size_t first_output, const std::vector<OutputColumn>& outputs);
 
 // The fields of a CSV line as written (quotes kept), honouring quoted commas.
 std::vector<std::string_view> csv_fields(std::string_view line);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "engine/core/atomic_file.hpp"
+#include "studies/aggregate/outcome_trust.hpp"
 #include "spinfin/version.hpp"
 #include "studies/design/design.hpp"
 #include "studies/output/column_units.hpp"
@@ -108,7 +109,11 @@ std::uint64_t OutputDir::resume_point(const fs::path& csv) {
   std::ifstream in(csv, std::ios::binary);
   std::string line;
   std::uint64_t good_bytes = 0, expected = first, not_ok = 0;
-  const std::size_t status_column = study_.columns().size() - 2;  // ..., status, message
+  const std::vector<OutputColumn> outputs = study_.evaluator ? study_.selected_outputs() : std::vector<OutputColumn>{};
+  const std::size_t first_output = study_.columns().size() - 2 - outputs.size();  // ..., outputs, status, message
+  std::vector<std::size_t> all(outputs.size());
+  for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+  const UntrustedCounter untrusted(outputs, all);  // the runner's count, from the lines written
   bool first_line = true;
   while (std::getline(in, line)) {
     if (in.eof()) break;  // no newline: the partial line of a killed run
@@ -122,7 +127,7 @@ std::uint64_t OutputDir::resume_point(const fs::path& csv) {
         throw OutputDirError(csv.string() + ": row " + std::to_string(expected - first + 1) +
                              " is not sample " + std::to_string(expected) + "; the file is damaged, delete the folder to start over");
       ++expected;
-      if (csv_field(line, status_column) != "ok") ++not_ok;
+      not_ok += untrusted.count(read_row(line, first_output, outputs));
     }
     good_bytes += line.size() + 1;
   }

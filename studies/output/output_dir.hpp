@@ -46,7 +46,8 @@ class OutputDir final : public LineSink {
   // Validates DIR (see above) and opens results.csv; returns the next sample index to run.
   std::uint64_t prepare(bool resume);
   void write(std::string_view lines, std::uint64_t rows) override;
-  // Rows with a status other than ok already in results.csv when prepare() resumed it.
+  // What the runner counts as untrusted (UntrustedCounter, outcome_trust.hpp) in the rows already
+  // in results.csv when prepare() resumed it.
   std::uint64_t resumed_not_ok() const { return resumed_not_ok_; }
   // Rewrites study.json with a "cache" note: the run's shared cache went over its byte cap and
   // dropped tables (rebuilt when needed: the rows are the same, the run slower).

@@ -1,6 +1,5 @@
 #include "studies/output/summary_csv.hpp"
 
-#include <charconv>
 #include <fstream>
 
 #include "engine/core/atomic_file.hpp"
@@ -21,9 +20,12 @@ std::vector<std::string> summary_columns(const Study& study) {
   const AggregateOptions& o = study.inner->summary;
   for (const OutputColumn& out : study.selected_outputs()) {
     if (out.boolean) {
-      for (const char* s : {"_count", "_count_ok", "_probability", "_probability_low", "_probability_high"}) c.push_back(out.name + s);
+      for (const char* s : {"_count", "_count_ok", "_decided_ok", "_decided_not_ok", "_probability", "_probability_low",
+                            "_probability_high"})
+        c.push_back(out.name + s);
       continue;
     }
+    if (!out.numeric()) continue;
     for (const char* s : {"mean_", "min_", "max_"}) c.push_back(s + out.name);
     for (const double q : o.quantiles) c.push_back(quantile_name(q) + "_" + out.name);
   }
@@ -53,11 +55,16 @@ void append_summary_row(std::string& out, const Study& study, std::uint64_t oute
       append_integer(out, s.count);
       out += ',';
       append_integer(out, s.count_ok);
+      out += ',';
+      append_integer(out, s.decided_ok);
+      out += ',';
+      append_integer(out, s.trials - s.decided_ok);
       cell(s.probability);
       cell(s.trials > 0 ? s.interval.low : kNoValue);
       cell(s.trials > 0 ? s.interval.high : kNoValue);
       continue;
     }
+    if (!column.numeric()) continue;
     const NumberStats& s = a.numbers[number++];
     cell(s.mean), cell(s.min), cell(s.max);
     for (const double q : s.quantiles) cell(q);
@@ -71,28 +78,6 @@ void append_summary_row(std::string& out, const Study& study, std::uint64_t oute
   out += '\n';
 }
 
-namespace {
-
-// A results.csv row back as a Row of the selected outputs (the cells read back to the doubles
-// that were written: shortest round-trip form) and its status.
-Row row_of(std::string_view line, std::size_t first_output, const std::vector<OutputColumn>& outputs) {
-  Row r;
-  for (std::size_t k = 0; k < outputs.size(); ++k) {
-    const std::string_view cell = csv_field(line, first_output + k);
-    double v = kNoValue;
-    if (outputs[k].boolean) {
-      if (cell == "true") v = 1.0;
-      else if (cell == "false") v = 0.0;
-    } else if (!cell.empty()) {
-      std::from_chars(cell.data(), cell.data() + cell.size(), v);
-    }
-    r.values.push_back(v);
-  }
-  r.status = status_named(csv_field(line, first_output + outputs.size())).value_or(Status::error);
-  return r;
-}
-
-}  // namespace
 
 void write_summary_csv(const Study& study, const fs::path& dir) {
   if (!study.inner) throw std::invalid_argument("write_summary_csv: the study is not nested");
@@ -121,7 +106,7 @@ void write_summary_csv(const Study& study, const fs::path& dir) {
                              "; finish the run with --resume before summarising it");
       if (j == 0)
         for (std::size_t k = 0; k < outer_params; ++k) outer_cells.emplace_back(csv_field(line, first_param + k));
-      rows.push_back(row_of(line, first_output, outputs));
+      rows.push_back(read_row(line, first_output, outputs));
     }
     text.clear();
     append_summary_row(text, study, outer, first, outer_cells, aggregate_rows(rows, outputs, study.inner->summary));

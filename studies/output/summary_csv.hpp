@@ -5,8 +5,10 @@
 //   outer_sample, the outer parameters (as in results.csv), inner_samples, ok_samples,
 //   flagged_samples (counted rows whose status is not ok),
 //   per numeric output X: mean_X, min_X, max_X, <quantile>_X (q05_X, q50_X, q95_X, ...),
-//   per yes/no outcome X: X_count, X_count_ok, X_probability, X_probability_low,
-//     X_probability_high (the 95% Wilson interval),
+//   per yes/no outcome X: X_count, X_count_ok (true and decided in valid flow), X_decided_ok,
+//     X_decided_not_ok (rows with a value whose X was / was not decided in valid flow: X's own
+//     status, studies/aggregate/outcome_trust.hpp), X_probability, X_probability_low,
+//     X_probability_high (the 95% Wilson interval); status outputs (X_status) are not summarised,
 //   worst_sample, worst_inner_sample (the worst counted row by the inner set's `worst` output;
 //     the global sample index is what `spinfin sample DIR --index I` takes).
 //

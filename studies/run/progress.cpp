@@ -16,8 +16,8 @@ std::string clock_text(double seconds) {
   return buf;
 }
 
-StreamProgress::StreamProgress(std::FILE* out, bool terminal, std::chrono::milliseconds period)
-    : out_(out), terminal_(terminal), period_(period) {}
+StreamProgress::StreamProgress(std::FILE* out, bool terminal, std::chrono::milliseconds period, bool outcomes)
+    : out_(out), terminal_(terminal), period_(period), outcomes_(outcomes) {}
 
 void StreamProgress::start(std::uint64_t total, std::uint64_t done) {
   total_ = total, resumed_ = done;
@@ -52,21 +52,22 @@ void StreamProgress::print(std::uint64_t done, std::uint64_t failed, bool final_
     const int filled = static_cast<int>(fraction * kWidth);
     std::string bar(static_cast<std::size_t>(filled), '#');
     bar.append(static_cast<std::size_t>(kWidth - filled), '.');
-    std::fprintf(out_, "\r[%s] %3d%%  %llu/%llu  %.0f/s  %s %s  not ok %llu ", bar.c_str(),
+    std::fprintf(out_, "\r[%s] %3d%%  %llu/%llu  %.0f/s  %s %s  %s %llu ", bar.c_str(),
                  static_cast<int>(fraction * 100), ull(done), ull(total_), rate, final_line ? "took" : "ETA",
-                 clock_text(final_line ? elapsed : eta).c_str(), ull(failed));
+                 clock_text(final_line ? elapsed : eta).c_str(), outcomes_ ? "outside the model" : "not ok", ull(failed));
     if (final_line) std::fputc('\n', out_);
   } else {
-    std::fprintf(out_, "%s %llu/%llu rows (%d%%), %.1f/s, %s %s, %llu not ok\n", final_line ? "done:" : "progress:",
+    std::fprintf(out_, "%s %llu/%llu rows (%d%%), %.1f/s, %s %s, %llu %s\n", final_line ? "done:" : "progress:",
                  ull(done), ull(total_), static_cast<int>(fraction * 100), rate, final_line ? "took" : "ETA",
-                 clock_text(final_line ? elapsed : eta).c_str(), ull(failed));
+                 clock_text(final_line ? elapsed : eta).c_str(), ull(failed),
+                 outcomes_ ? "outcomes decided outside the model" : "not ok");
   }
   std::fflush(out_);
 }
 
-std::unique_ptr<ProgressSink> make_stderr_progress(bool quiet) {
+std::unique_ptr<ProgressSink> make_stderr_progress(bool quiet, bool outcomes) {
   if (quiet) return std::make_unique<NullProgress>();
-  return std::make_unique<StreamProgress>(stderr, ::isatty(STDERR_FILENO) == 1);
+  return std::make_unique<StreamProgress>(stderr, ::isatty(STDERR_FILENO) == 1, std::chrono::seconds(5), outcomes);
 }
 
 }  // namespace spinfin::studies

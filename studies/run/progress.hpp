@@ -1,7 +1,8 @@
 #pragma once
 // Progress of a running study. The runner calls these from one thread at a time (its ordered
-// output stage), so sinks need no locking. `failed` counts rows whose status is not ok: numbers
-// that cannot be fully trusted, never physical outcomes (lock-in, divergence are output columns).
+// output stage), so sinks need no locking. `failed` counts what cannot be trusted
+// (RunSummary::not_ok): with yes/no outcomes, the outcomes not decided in valid flow; else the rows
+// whose status is not ok. Never physical outcomes (lock-in, divergence are output columns).
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -30,7 +31,9 @@ class NullProgress final : public ProgressSink {};
 // comes first but at most one a second, so logs of batch jobs stay short.
 class StreamProgress final : public ProgressSink {
  public:
-  StreamProgress(std::FILE* out, bool terminal, std::chrono::milliseconds period = std::chrono::seconds(5));
+  // `outcomes`: `failed` counts outcomes decided outside the model (and says so), not rows not ok.
+  StreamProgress(std::FILE* out, bool terminal, std::chrono::milliseconds period = std::chrono::seconds(5),
+                 bool outcomes = false);
   void start(std::uint64_t total, std::uint64_t done) override;
   void update(std::uint64_t done, std::uint64_t failed) override;
   void finish(std::uint64_t done, std::uint64_t failed) override;
@@ -40,11 +43,12 @@ class StreamProgress final : public ProgressSink {
   std::FILE* out_;
   bool terminal_;
   std::chrono::milliseconds period_;
+  bool outcomes_;
   std::uint64_t total_ = 0, resumed_ = 0, next_tenth_ = 0;
   std::chrono::steady_clock::time_point started_, last_;
 };
 
 // The sink the CLI uses: null when quiet, else StreamProgress on stderr (bar if it is a TTY).
-std::unique_ptr<ProgressSink> make_stderr_progress(bool quiet);
+std::unique_ptr<ProgressSink> make_stderr_progress(bool quiet, bool outcomes = false);
 
 }  // namespace spinfin::studies

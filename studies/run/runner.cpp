@@ -13,6 +13,7 @@
 #include <oneapi/tbb/parallel_pipeline.h>
 #include <oneapi/tbb/task_arena.h>
 
+#include "studies/aggregate/outcome_trust.hpp"
 #include "studies/run/chunk_sizer.hpp"
 #include "studies/output/csv.hpp"
 #include "studies/design/design.hpp"
@@ -76,6 +77,7 @@ void evaluate_chunk(const Study& study, const Design& design, SharedCache& cache
   const std::vector<OutputColumn> outputs = evaluator.outputs();
   const std::size_t output_count = outputs.size();
   const std::size_t parameter_count = study.sample_parameters().size();
+  const UntrustedCounter untrusted(outputs, study.output_indices);
   for (std::uint64_t i = c.first; i < c.first + c.count; ++i) {
     std::vector<nlohmann::json> values;
     Row row;
@@ -93,7 +95,7 @@ void evaluate_chunk(const Study& study, const Design& design, SharedCache& cache
       const auto [outer, inner] = design.split(i);
       values.insert(values.begin(), {outer, inner});
     }
-    if (row.status != Status::ok) ++c.not_ok;
+    c.not_ok += untrusted.count(row);
     append_row(c.text, i, values, row, outputs, study.output_indices);
   }
 }
@@ -215,6 +217,7 @@ RunSummary run_study(const Study& study, const RunOptions& options, ProgressSink
   s.total = end - first;
   s.resumed = next - first;
   s.not_ok += out.resumed_not_ok();  // the whole slice's count, as a single run would report
+  s.counts_outcomes = UntrustedCounter(study.evaluator->outputs(), study.output_indices).counts_outcomes();
   if (design.nested() && !options.shard.sharded()) write_summary_csv(study, options.out_dir);  // merge does shards'
   if (s.cache.evictions > 0) out.note_cache_evictions(s.cache);
   progress.finish(end - first, s.not_ok);

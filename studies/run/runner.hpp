@@ -47,7 +47,11 @@ struct RunSummary {
   std::uint64_t total = 0;      // rows of this run's slice
   std::uint64_t resumed = 0;    // rows already present when it started
   std::uint64_t evaluated = 0;  // rows evaluated now
-  std::uint64_t not_ok = 0;     // rows whose status is not ok (run_study: resumed rows included)
+  // Untrusted results (UntrustedCounter, studies/aggregate/outcome_trust.hpp): with yes/no
+  // outcomes selected, outcomes not decided in valid flow; else rows whose status is not ok
+  // (run_study: resumed rows included).
+  std::uint64_t not_ok = 0;
+  bool counts_outcomes = false;  // which of the two not_ok counts
   double seconds = 0.0;
   CacheStats cache;             // the shared cache at the end of the run
 };

@@ -168,13 +168,26 @@ nlohmann::ordered_json flight_summary_json(const flight::FlightResult& r) {
   nlohmann::ordered_json j;
   j["peak_alpha_deg"] = finite_or_null(rad_to_deg(s.peak_alpha));
   j["time_in_resonance_s"] = finite_or_null(s.time_in_resonance_s);
+  // Each outcome with the time it was decided and the validity of the flight up to then
+  // (docs/resonance-metrics.md, "Validity per outcome"); `status` below is the whole flight's.
+  const flight::OutcomeValidity& v = r.validity;
+  j["peak_alpha_status"] = status_name(v.peak_alpha);
   j["lock_in"] = s.lock_in;
+  j["lock_in_time_s"] = finite_or_null(s.lock_in_decided.time_s);
+  j["lock_in_status"] = status_name(v.lock_in);
   j["alpha_divergence"] = s.alpha_divergence;
+  j["alpha_divergence_time_s"] = finite_or_null(s.alpha_divergence_decided.time_s);
+  j["alpha_divergence_status"] = status_name(v.alpha_divergence);
   j["recovered"] = s.recovered;
+  j["recovered_time_s"] = finite_or_null(s.recovered_decided.time_s);
+  j["recovered_status"] = status_name(v.recovered);
   j["lock_in_margin"] = finite_or_null(s.lock_in_margin);
   j["lock_in_margin_time_s"] = finite_or_null(s.lock_in_margin_time_s);
+  j["lock_in_margin_status"] = status_name(v.lock_in_margin);
   j["final_spin_hz"] = finite_or_null(s.final_spin_hz);
   j["max_fin_normal_force_N"] = finite_or_null(s.max_fin_normal_force_N);
+  j["max_fin_normal_force_time_s"] = finite_or_null(s.max_fin_normal_force_time_s);
+  j["max_fin_normal_force_status"] = status_name(v.max_fin_normal_force);
   j["status"] = status_name(r.status);
   j["termination"] = flight::termination_name(r.termination);
   j["final_time_s"] = finite_or_null(r.final_time_s);

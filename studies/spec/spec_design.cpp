@@ -130,7 +130,7 @@ void parse_inner_summary(const nlohmann::json& doc, Study& s) {
   if (!s.evaluator) return;
   std::vector<std::string> numeric;
   for (const OutputColumn& c : s.selected_outputs())
-    if (!c.boolean) numeric.push_back(c.name);
+    if (c.numeric()) numeric.push_back(c.name);
   o.worst_output = numeric.empty() ? "" : numeric.front();
   o.worst_is_max = true;
   if (!j.contains("worst")) return;

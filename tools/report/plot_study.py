@@ -62,7 +62,12 @@ def caption(study, notes):
     rows = len(study.status)
     not_ok = rows - counts.get("ok", 0)
     parts = [f"case: {study.name}{described(study)} ({study.kind}, {study.design} design, {rows} rows"]
-    if not_ok:
+    outside = study.outcomes_outside_model() if hasattr(study, "outcomes_outside_model") else None
+    if not_ok and outside is not None:  # each outcome carries its own validity (lock_in_status, ...)
+        detail = ", ".join(f"{n} {s}" for s, n in counts.items() if s != "ok")
+        parts[0] += (f"; {not_ok} flagged at some time: {detail}; {outside} outcomes decided outside the model"
+                     " — those drawn as grey crosses/hatched, not dropped)")
+    elif not_ok:
         detail = ", ".join(f"{n} {s}" for s, n in counts.items() if s != "ok")
         parts[0] += f"; {not_ok} not ok: {detail} — drawn as grey crosses/hatched, not dropped)"
     else:

@@ -139,7 +139,13 @@ class Study:
         if not self.parameters and declared_outputs:  # no parameter names: what is not an output
             self.parameters = [h for h in header if h not in set(declared_outputs) | {"sample", "status", "message"}]
         fixed = set(self.parameters) | {"sample", "status", "message", "outer_sample", "inner_sample"}
-        self.outputs = [h for h in header if h not in fixed]
+        # Validity per outcome (lock_in_status, ...: role "status" in study.json's column_units):
+        # whether a value was decided in valid flow, not an output to draw.
+        roles = {c.get("name"): c.get("role") for c in record.get("column_units", []) if isinstance(c, dict)} \
+            if isinstance(record, dict) else {}
+        self.validity_columns = [h for h in header if h not in fixed and h.endswith("_status") and
+                                 roles.get(h, "status") == "status"]
+        self.outputs = [h for h in header if h not in fixed and h not in self.validity_columns]
         self.status = self.table.raw["status"]
         self.ok = [s == "ok" for s in self.status]
         # Yes/no outcome columns (true/false cells: lock_in, alpha_divergence, recovered, ...), in
@@ -153,6 +159,20 @@ class Study:
 
     def numeric_outputs(self):
         return [o for o in self.outputs if o in self.table.num]
+
+    def trusted(self, column):
+        """Per row: whether the value of `column` was decided in valid flow: its own validity
+        column when the study has one (validity_column), else the row's status."""
+        v = validity_column(self.validity_columns, column)
+        return [s == "ok" for s in self.table.raw[v]] if v else self.ok
+
+    def outcomes_outside_model(self):
+        """How many outcome cells (rows x yes/no outcomes with a validity column) were decided
+        outside the model, or None when the study has no validity column for its outcomes."""
+        columns = [validity_column(self.validity_columns, o) for o in self.outcomes]
+        if not any(columns):
+            return None
+        return sum(not ok for o in self.outcomes for ok in self.trusted(o))
 
     def outcome_true(self, column):
         """Per row: True / False, None where the cell is empty."""
@@ -169,6 +189,16 @@ class Study:
         for s in self.status:
             counts[s or "(empty)"] = counts.get(s or "(empty)", 0) + 1
         return dict(sorted(counts.items(), key=lambda kv: (kv[0] != "ok", -kv[1], kv[0])))
+
+
+def validity_column(columns, column):
+    """The column among `columns` that says whether `column` was decided in valid flow
+    (docs/resonance-metrics.md, "Validity per outcome"): X_status for X (lock_in, lock_in_margin),
+    base_status for base_unit (peak_alpha_deg, max_fin_normal_force_N); None without one."""
+    if column + "_status" in columns:
+        return column + "_status"
+    base = column.rsplit("_", 1)[0]
+    return base + "_status" if "_" in column and base + "_status" in columns and not column.endswith("_status") else None
 
 
 OUTCOME_ORDER = ["lock_in", "alpha_divergence", "recovered"]
@@ -220,6 +250,16 @@ class Summary:
 
     def outcome_true(self, column):
         return [None] * self.table.rows
+
+    def trusted(self, column):
+        """Per outer point: whether every flown row decided the outcome behind `column`
+        (X_probability, its interval) in valid flow (X_decided_not_ok = 0); True where summary.csv
+        says nothing about it."""
+        for o in self.outcome_names:
+            if column in (f"{o}_probability", f"{o}_probability_low", f"{o}_probability_high") and \
+                    f"{o}_decided_not_ok" in self.table.num:
+                return [not (n > 0) for n in self.table.num[f"{o}_decided_not_ok"]]
+        return self.ok
 
     def column_for(self, name):
         """A results.csv output or outcome named where a summary column is meant: its probability

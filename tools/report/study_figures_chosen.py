@@ -27,15 +27,22 @@ MAX_FACET_VALUES = 16
 
 
 class Frame:
-    def __init__(self, table, ok, design, outcomes, bands=None, sampled=False, outcome_true=None, series=False):
+    def __init__(self, table, ok, design, outcomes, bands=None, sampled=False, outcome_true=None, series=False,
+                 trusted=None):
         self.table, self.ok, self.parameters, self.outcomes = table, ok, design, outcomes
         self.bands = bands or {}
         self.sampled = sampled
         self.series = series  # rows are a sequence (a flight's time steps, an optimization's evaluations)
         self._outcome_true = outcome_true
+        self._trusted = trusted
 
     def outcome_true(self, column):
         return self._outcome_true(column)
+
+    def trusted(self, column):
+        """Per row: whether the value of `column` was decided in valid flow (its own validity
+        column, else the row's status)."""
+        return self._trusted(column) if self._trusted else self.ok
 
 
 def column_list(names):
@@ -140,7 +147,8 @@ def series_figure(plt, frame, x, ys, color, facets, notes):
             for g, (value, members) in enumerate(groups):
                 if not frame.series:  # a sequence keeps its order (a flight's Mach against alpha is a path)
                     members = sorted(members, key=lambda i: t.num[x][i])
-                ok = [i for i in members if frame.ok[i] and not math.isnan(t.num[y][i])]
+                trusted = frame.trusted(y)
+                ok = [i for i in members if trusted[i] and not math.isnan(t.num[y][i])]
                 xs = [t.num[x][i] for i in ok]
                 ys_ = [t.num[y][i] for i in ok]
                 name = value_name(frame, color, value) if value is not None else None
@@ -162,7 +170,7 @@ def series_figure(plt, frame, x, ys, color, facets, notes):
                 else:
                     style = "-" if frame.series else ("o-" if connect else "o")
                     ax.plot(xs, ys_, style, markersize=3 if connect else 3.5, color=colour, label=name, linewidth=1.3)
-                bad = [i for i in members if not frame.ok[i]]
+                bad = [i for i in members if not trusted[i]]
                 mark_not_ok(ax, [t.num[x][i] for i in bad], [t.num[y][i] for i in bad])
             ax.set_xlabel(label(x))
             ax.set_ylabel(label(y))
@@ -204,15 +212,16 @@ def histogram_figure(plt, frame, x, color, facets, notes):
         bins = 40
     groups = t.distinct(color) if color else [None]
     palette = ["C0", "C3"] if color and is_yes_no(frame, color) else [f"C{k % 10}" for k in range(len(groups))]
+    trusted = frame.trusted(x)
     for k, where in enumerate(combos):
         ax = axes.flat[k]
         rows = rows_matching(frame, where)
         stacks, names = [], []
         for value in groups:
-            members = [i for i in rows if frame.ok[i] and (value is None or same(cell(frame, color, i), value))]
+            members = [i for i in rows if trusted[i] and (value is None or same(cell(frame, color, i), value))]
             stacks.append([t.num[x][i] for i in members if not math.isnan(t.num[x][i])])
             names.append(value_name(frame, color, value) if value is not None else "ok")
-        bad = [t.num[x][i] for i in rows if not frame.ok[i] and not math.isnan(t.num[x][i])]
+        bad = [t.num[x][i] for i in rows if not trusted[i] and not math.isnan(t.num[x][i])]
         ax.hist(stacks + [bad], bins=bins, stacked=True, color=palette[:len(stacks)] + ["0.75"],
                 label=names + ["status not ok"])
         if bad:

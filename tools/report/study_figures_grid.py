@@ -1,9 +1,12 @@
 """Figures of list designs (grid, zip, one_at_a_time): line plots and heat maps.
 
-Rows whose status is not `ok` are never dropped: with a value they are drawn as grey crosses
+Values not decided in valid flow are never dropped: with a value they are drawn as grey crosses
 (lines) or hatched cells (heat maps); without a value as crosses on the lower axis edge (lines)
-or grey hatched cells (heat maps). plot_study.py counts them in the caption. Status is validity
-only: rows whose first outcome (lock_in, else alpha_divergence, ...) is true get a red ring.
+or grey hatched cells (heat maps). Which values: those whose own validity column (lock_in_status
+for lock_in, peak_alpha_status for peak_alpha_deg, a summary's X_decided_not_ok for
+X_probability; docs/resonance-metrics.md) is not ok, else the rows whose status is not ok
+(`study.trusted(column)`). plot_study.py counts them in the caption. Status is validity only: rows
+whose first outcome (lock_in, else alpha_divergence, ...) is true get a red ring.
 """
 import itertools
 import math
@@ -86,8 +89,9 @@ def line_panel(ax, study, x, output, groups, fixed, colors):
     for k, combo in enumerate(combos):
         where = dict(fixed, **dict(zip(groups, combo)))
         rows = sorted(rows_where(study, where), key=lambda i: cell(study, x, i))
-        ok = [i for i in rows if study.ok[i]]
-        bad = [i for i in rows if not study.ok[i]]
+        trusted = study.trusted(output)
+        ok = [i for i in rows if trusted[i]]
+        bad = [i for i in rows if not trusted[i]]
         name = ", ".join(value_text(study, g, v) for g, v in zip(groups, combo)) or None
         xs = [cell(study, x, i) for i in ok]
         ax.plot(xs, [t.num[output][i] for i in ok], marker="o", markersize=3, color=colors[k % len(colors)],
@@ -120,9 +124,9 @@ def line_figure(plt, study, xs, outputs, groups, fixed_for_x, notes):
     if study.outcomes and any(study.outcome_true(study.outcomes[0])):
         handles.append(plt.Line2D([], [], **OUTCOME_TRUE))
         names.append(f"{study.outcomes[0]} true")
-    if any(not ok for ok in study.ok):
+    if any(not ok for output in outputs for ok in study.trusted(output)):
         handles.append(plt.Line2D([], [], **NOT_OK))
-        names.append("status not ok")
+        names.append("outside the model (status not ok)")
     if handles:
         axes.flat[0].legend(handles, names, fontsize=7, framealpha=0.8)
     return fig
@@ -137,9 +141,10 @@ def cell_edges(values):
 
 
 def heat_grid(study, x, y, output, fixed):
-    """Z[j][i] at (x_i, y_j), a not-ok mask, a has-rows mask and the rows per cell, from the rows
-    matching `fixed`. Several rows in one cell (parameters neither on an axis, a facet nor held)
-    are averaged: for a yes/no column the fraction true."""
+    """Z[j][i] at (x_i, y_j), a mask of cells holding a value of `output` not decided in valid
+    flow (study.trusted), a has-rows mask and the rows per cell, from the rows matching `fixed`.
+    Several rows in one cell (parameters neither on an axis, a facet nor held) are averaged: for
+    a yes/no column the fraction true."""
     t = study.table
     xs, ys = t.distinct(x), t.distinct(y)
     total = np.zeros((len(ys), len(xs)))
@@ -148,6 +153,7 @@ def heat_grid(study, x, y, output, fixed):
     present = np.zeros_like(bad)
     x_index = {v: k for k, v in enumerate(xs)}  # the distinct values are the column's own floats
     y_index = {v: k for k, v in enumerate(ys)}
+    trusted = study.trusted(output)
     for i in rows_where(study, fixed):
         if t.num[x][i] not in x_index or t.num[y][i] not in y_index:
             continue  # a row without a parameter value: not a grid cell (counted in the caption)
@@ -156,7 +162,7 @@ def heat_grid(study, x, y, output, fixed):
         if not math.isnan(value):
             total[yj, xi] += value
             counted[yj, xi] += 1
-        bad[yj, xi] |= not study.ok[i]
+        bad[yj, xi] |= not trusted[i]
         present[yj, xi] = True
     with np.errstate(invalid="ignore", divide="ignore"):
         z = np.where(counted > 0, total / np.maximum(counted, 1), np.nan)
@@ -215,8 +221,9 @@ def heat_figure(plt, study, x, y, output, facets, held, notes, fraction=False, b
             "(the parameters on no axis and no facet)")
     if most > 1 and note not in notes:
         notes.append(note)
-    if any(not ok for ok in study.ok):
-        handles = [mpatches.Patch(facecolor="white", hatch="xxx", edgecolor="0.3", label="status not ok"),
+    if any(g[3].any() for g in grids):
+        handles = [mpatches.Patch(facecolor="white", hatch="xxx", edgecolor="0.3",
+                                  label=f"{output} decided outside the model"),
                    mpatches.Patch(facecolor="0.85", label="no value")]
         fig.legend(handles=handles, loc="upper right", bbox_to_anchor=(1.0, 0.0), fontsize=7, ncol=2)
     return fig

@@ -66,6 +66,7 @@ def sampled_figure(plt, study, outputs, notes):
                          f"95% Wilson interval {100 * low:.1f}-{100 * high:.1f}%)")
     for ax, output in zip(axes.flat, outputs):
         v = np.array(t.num[output])
+        ok = np.array(study.trusted(output))  # decided in valid flow: its own validity, else the row's status
         good, bad = v[ok & np.isfinite(v)], v[~ok & np.isfinite(v)]
         both = np.concatenate([good, bad])
         bins = np.histogram_bin_edges(both, bins="auto") if both.size and np.ptp(both) > 0 else 10

@@ -27,12 +27,13 @@ def numeric_axes(frame, columns):
 
 def study_frame(study):
     return chosen.Frame(study.table, study.ok, study.parameters, study.outcomes,
-                        sampled=study.design in ("monte_carlo", "latin_hypercube"), outcome_true=study.outcome_true)
+                        sampled=study.design in ("monte_carlo", "latin_hypercube"), outcome_true=study.outcome_true,
+                        trusted=study.trusted)
 
 
 def summary_frame(study):
     s = study.summary
-    return chosen.Frame(s.table, s.ok, s.parameters, [], bands=s.bands, outcome_true=s.outcome_true)
+    return chosen.Frame(s.table, s.ok, s.parameters, [], bands=s.bands, outcome_true=s.outcome_true, trusted=s.trusted)
 
 
 def heat_axes(frame, columns):

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "studies/aggregate/outcome_trust.hpp"
 #include "studies/output/merge.hpp"
 #include "studies/output/output_dir.hpp"
 #include "studies/run/distributed.hpp"
@@ -67,13 +68,16 @@ void register_study(CLI::App& app) {
     // Under mpirun rank 0 writes the folder and reports; the other ranks only evaluate.
     studies::Channel* world = mpi_world();
     const bool reporting = mpi_rank() == 0;
-    auto progress = studies::make_stderr_progress(o->quiet || !reporting);
+    const bool outcomes = studies::UntrustedCounter(study.evaluator ? study.evaluator->outputs() : std::vector<studies::OutputColumn>{},
+                                                    study.output_indices).counts_outcomes();
+    auto progress = studies::make_stderr_progress(o->quiet || !reporting, outcomes);
     const studies::RunSummary s = world ? studies::run_study_distributed(study, run, *progress, *world)
                                         : studies::run_study(study, run, *progress);
     if (!o->quiet && reporting) {
       std::cerr << o->out_dir << "/results.csv: " << s.total << " rows";
       if (s.resumed) std::cerr << " (" << s.resumed << " from the earlier run)";
-      if (s.not_ok) std::cerr << ", " << s.not_ok << " with a status other than ok";
+      if (s.not_ok)
+        std::cerr << ", " << s.not_ok << (s.counts_outcomes ? " outcomes decided outside the model" : " with a status other than ok");
       std::cerr << '\n';
     }
   });

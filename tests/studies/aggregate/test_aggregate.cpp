@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "studies/aggregate/aggregate.hpp"
+#include "studies/aggregate/outcome_trust.hpp"
 #include "tests/support/validation.hpp"
 
 namespace spinfin::studies {
@@ -113,4 +114,61 @@ TEST(StudiesAggregate, FlownRowsCountFlaggedOnesApartAndTheWorstIsFoundByItsOutp
 }
 
 }  // namespace
+OutputColumn status_output(const char* name) {
+  OutputColumn c{name, ""};
+  c.status = true;
+  return c;
+}
+
+TEST(StudiesAggregate, AnOutcomeIsTrustedByItsOwnStatusNotTheRows) {
+  // lock_in with its status column, alpha_divergence without one (the row's status stands for
+  // it). Rows: (0) locked in before the flight was flagged, the row flagged later
+  // (leeward_expansion_limit); (1) locked in while flagged; (2) passed in valid flow, row ok;
+  // (3) passed, decided outside the model though the row is ok (cannot happen in fly(), but
+  // the column, not the row, decides); (4) an error row: not flown, not counted.
+  const std::vector<OutputColumn> columns = {{"lock_in", "", true}, status_output("lock_in_status"),
+                                             {"alpha_divergence", "", true}, {"margin", ""}};
+  const double ok = status_value(Status::ok), lel = status_value(Status::leeward_expansion_limit);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<Row> rows = {row({1, ok, 1, -0.5}, Status::leeward_expansion_limit),
+                                 row({1, lel, 1, -0.4}, Status::leeward_expansion_limit), row({0, ok, 0, 0.3}),
+                                 row({0, status_value(Status::outside_table), 0, 0.2}),
+                                 row({nan, nan, nan, nan}, Status::error)};
+  AggregateOptions o;
+  o.quantiles = {0.5};
+  const SampleStats a = aggregate_rows(rows, columns, o);
+  ASSERT_EQ(a.outcomes.size(), 2u);
+  EXPECT_EQ(a.outcomes[0].count, 2u);
+  EXPECT_EQ(a.outcomes[0].count_ok, 1u);    // row 0 only: its lock-in was decided in valid flow
+  EXPECT_EQ(a.outcomes[0].trials, 4u);
+  EXPECT_EQ(a.outcomes[0].decided_ok, 2u);  // rows 0 and 2
+  EXPECT_EQ(a.outcomes[1].count_ok, 0u);    // no status column: the rows' status (both flagged)
+  EXPECT_EQ(a.outcomes[1].decided_ok, 2u);  // rows 2 and 3
+  ASSERT_EQ(a.numbers.size(), 1u);          // the status column is no number
+  EXPECT_EQ(a.numbers[0].count, 4u);
+  o.worst_output = "lock_in_status";  // nor may it rank the worst sample
+  EXPECT_THROW(aggregate_rows(rows, columns, o), std::invalid_argument);
+}
+
+TEST(StudiesAggregate, UntrustedCounterCountsOutcomesOrRows) {
+  const std::vector<OutputColumn> columns = {{"lock_in", "", true}, status_output("lock_in_status"),
+                                             {"recovered", "", true}, status_output("recovered_status"), {"margin", ""}};
+  const double ok = status_value(Status::ok), lel = status_value(Status::leeward_expansion_limit);
+  const Row flagged_late = row({1, ok, 0, lel, -0.5}, Status::leeward_expansion_limit);
+  const Row error = row({kNoValue, kNoValue, kNoValue, kNoValue, kNoValue}, Status::error);
+  const UntrustedCounter all(columns, {0, 1, 2, 3, 4});
+  EXPECT_TRUE(all.counts_outcomes());
+  EXPECT_EQ(all.count(flagged_late), 1u);  // recovered was decided outside the model, lock_in not
+  EXPECT_EQ(all.count(error), 2u);         // no flight: neither outcome decided in valid flow
+  EXPECT_EQ(all.count(row({0, ok, 0, ok, 1})), 0u);
+  // recovered_status not written: the row's status stands for recovered.
+  const UntrustedCounter without(columns, {0, 1, 2, 4});
+  EXPECT_EQ(without.count(row({1, ok, 0, ok, -0.5}, Status::leeward_expansion_limit)), 1u);
+  // No yes/no outcome written: rows whose status is not ok.
+  const UntrustedCounter rows_only(columns, {4});
+  EXPECT_FALSE(rows_only.counts_outcomes());
+  EXPECT_EQ(rows_only.count(flagged_late), 1u);
+  EXPECT_EQ(rows_only.count(row({0, ok, 0, ok, 1})), 0u);
+}
+
 }  // namespace spinfin::studies

@@ -89,7 +89,10 @@ TEST(TrajectoryEvaluator, OutcomesAreTrueFalseColumnsApartFromStatus) {
   std::getline(csv, stopped);
   std::getline(csv, flown);
   EXPECT_THAT(header, HasSubstr("lock_in,alpha_divergence,"));
-  EXPECT_THAT(header, HasSubstr(",recovered,lock_in_margin,status,message"));
+  EXPECT_THAT(header, HasSubstr(",recovered,lock_in_margin,lock_in_time_s,lock_in_status,alpha_divergence_time_s,"
+                                "alpha_divergence_status,recovered_time_s,recovered_status,peak_alpha_time_s,"
+                                "peak_alpha_status,lock_in_margin_time_s,lock_in_margin_status,"
+                                "max_fin_normal_force_time_s,max_fin_normal_force_status,status,message"));
   const auto cells = [](const std::string& line) {
     std::vector<std::string> out;
     std::stringstream in(line);
@@ -113,6 +116,17 @@ TEST(TrajectoryEvaluator, OutcomesAreTrueFalseColumnsApartFromStatus) {
   // (OutputColumn::optional; the runner errors an ok row missing any other value).
   EXPECT_EQ(at(flown, "entropy_swallowed_fraction"), "") << flown;
   EXPECT_GT(std::stod(at(flown, "lock_in_margin")), 0.0);  // 1 s of thin air: far from resonance
+  // Each outcome's validity is a status name; with every row ok, each is ok. The divergence of
+  // the stopped flight is decided at the alpha-limit stop (its last row, the final time); the
+  // flown one's pass (never near p_crit) and its non-divergence need the whole flight.
+  for (const std::string& line : {stopped, flown})
+    for (const char* s : {"lock_in_status", "alpha_divergence_status", "recovered_status", "peak_alpha_status",
+                          "lock_in_margin_status", "max_fin_normal_force_status"})
+      EXPECT_EQ(at(line, s), "ok") << s << ": " << line;
+  EXPECT_EQ(at(stopped, "alpha_divergence_time_s"), at(stopped, "final_time_s"));
+  EXPECT_LT(std::stod(at(stopped, "final_time_s")), 1.0);
+  EXPECT_EQ(at(flown, "lock_in_time_s"), at(flown, "final_time_s"));
+  EXPECT_EQ(at(flown, "alpha_divergence_time_s"), at(flown, "final_time_s"));
 }
 
 TEST(TrajectoryEvaluator, BadScenarioInTheBaseIsASpecErrorBeforeAnyRun) {

@@ -174,6 +174,43 @@ TEST(PaperScenarios, TwoFinLinearControlsLockInNonlinearDiverges) {
   RecordProperty("nonlinear_lock_in_margin", std::to_string(non.summary.lock_in_margin));
 }
 
+// Validity per outcome (docs/resonance-metrics.md): each outcome has the status of the flight up
+// to the moment it was decided. Measured 2026-12-25: the nonlinear two-fin flight meets the
+// leeward expansion floor at 19.42 s (alpha ~ 14 deg) and is captured at 19.76 s: its lock-in
+// was decided under that flag. The linear two-fin flight's spin leaves the band for good at
+// 19.085 s, before its first flag (19.36 s, near its 14 deg peak at 19.86 s): its pass was
+// decided in valid flow while the whole flight's status is leeward_expansion_limit. RVRTV
+// uncontrolled is ok throughout (captured at 4.28 s).
+TEST(PaperScenarios, EachOutcomeCarriesTheValidityOfTheFlightUntilItWasDecided) {
+  const auto first_flag = [](const flight::FlightResult& r) {
+    const auto it = std::find_if(r.rows.begin(), r.rows.end(), [](const auto& w) { return w.status != Status::ok; });
+    return it == r.rows.end() ? HUGE_VAL : it->time_s;
+  };
+  const flight::FlightResult& non = flown("paper-two-fin-nonlinear.json").result;
+  ASSERT_TRUE(non.summary.lock_in);
+  EXPECT_LT(first_flag(non), non.summary.lock_in_decided.time_s);
+  EXPECT_NEAR(non.summary.lock_in_decided.time_s, 19.76, 0.3);
+  EXPECT_EQ(non.validity.lock_in, Status::leeward_expansion_limit);
+  EXPECT_EQ(non.validity.peak_alpha, Status::leeward_expansion_limit);
+
+  const flight::FlightResult& lin = flown("paper-two-fin-linear.json").result;
+  ASSERT_FALSE(lin.summary.lock_in);
+  EXPECT_EQ(lin.status, Status::leeward_expansion_limit) << lin.message;
+  EXPECT_LT(lin.summary.lock_in_decided.time_s, first_flag(lin));
+  EXPECT_NEAR(lin.summary.lock_in_decided.time_s, 19.085, 0.3);
+  EXPECT_EQ(lin.validity.lock_in, Status::ok);
+  EXPECT_EQ(lin.validity.lock_in_margin, Status::ok);  // its smallest score, 18.49 s, before the flag too
+  EXPECT_EQ(lin.validity.peak_alpha, Status::leeward_expansion_limit);
+  EXPECT_EQ(lin.validity.alpha_divergence, Status::leeward_expansion_limit);  // needs the whole flight
+
+  const flight::FlightResult& rv = flown("rvrtv-uncontrolled.json").result;
+  ASSERT_TRUE(rv.summary.lock_in);
+  EXPECT_NEAR(rv.summary.lock_in_decided.time_s, 4.28, 0.3);
+  for (const Status s : {rv.validity.lock_in, rv.validity.alpha_divergence, rv.validity.recovered,
+                         rv.validity.peak_alpha, rv.validity.lock_in_margin, rv.validity.max_fin_normal_force})
+    EXPECT_EQ(s, Status::ok);
+}
+
 // Paper, four-fin system: "The results of the trajectory simulation for the four-fin system
 // closely agree with those presented in Fig. 8 for the case of linear roll moment coefficient due
 // to fin cant only". The four-fin scenario flies the full nonlinear fin model (the fixed pair
