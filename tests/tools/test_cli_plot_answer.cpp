@@ -83,6 +83,40 @@ TEST_F(PlotFolder, LockInGridDefaultsToHeatMapsOfTheLockInFraction) {
   EXPECT_GT(pixels_of_colour(facet, "#fffebe", 6), kCellPixels) << "a cell half locked in";
 }
 
+// A heat map hatches a cell only where the outcome it shows was decided outside the model
+// (its own lock_in_status), not where the flight met a flag later (the row's status). Every row
+// here is flagged (leeward_expansion_limit) after its decision; in the second folder one cell's
+// lock-in was decided under the flag. Hatching is drawn in grey 0.3 (#4d4d4d).
+TEST_F(PlotFolder, HeatMapHatchesOnlyOutcomesDecidedOutsideTheModel) {
+  const auto folder = [&](bool one_untrusted) {
+    write_study(R"({"name": "trust-grid", "kind": "trajectory", "design": {"type": "grid"},
+      "parameters": [{"path": "vehicle.fin_count", "values": [2, 3, 4]},
+                     {"path": "initial.cant_deg", "values": [1, 2, 4, 8]}],
+      "outputs": ["lock_in", "lock_in_status"]})");
+    std::string csv = "sample,fin_count,cant_deg,lock_in,lock_in_status,status,message\n";
+    int k = 0;
+    for (int n : {2, 3, 4})
+      for (double cant : {1.0, 2.0, 4.0, 8.0}) {
+        const bool decided_outside = one_untrusted && k == 5;
+        csv += std::to_string(k) + "," + std::to_string(n) + "," + g(cant) + "," + (cant < n ? "true" : "false") + "," +
+               (decided_outside ? "leeward_expansion_limit" : "ok") + ",leeward_expansion_limit,later\n";
+        ++k;
+      }
+    write("results.csv", csv);
+    const CliResult r = run_cli("plot " + dir() + " --out " + dir() + "/trust.png");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return read_png(dir_ / "trust.png");
+  };
+  const std::size_t trusted = pixels_of_colour(folder(false), "#4d4d4d", 8);
+  const std::size_t one = pixels_of_colour(folder(true), "#4d4d4d", 8);
+  // Antialiased text has a few hundred pixels near that grey (468 measured); one hatched cell
+  // adds about 2600, all twelve (hatching by the rows' status) about 54000.
+  EXPECT_GT(one, trusted + 500) << "the one cell decided outside the model is hatched";
+  EXPECT_LT(one, trusted + 4000) << "only that cell";
+  EXPECT_NE(png_text(dir() + "/trust.png", "Description").find("1 outcomes decided outside the model"), std::string::npos)
+      << png_text(dir() + "/trust.png", "Description");
+}
+
 TEST_F(PlotFolder, ChosenAxesColourAndFacets) {
   write_lock_in_grid(*this);
   const auto run = [&](const std::string& options, const std::string& file) {

@@ -146,6 +146,9 @@ class Study:
         self.validity_columns = [h for h in header if h not in fixed and h.endswith("_status") and
                                  roles.get(h, "status") == "status"]
         self.outputs = [h for h in header if h not in fixed and h not in self.validity_columns]
+        # When each outcome was decided (lock_in_time_s for lock_in_status, ...): drawn on request only.
+        self.decision_times = [h for h in self.outputs if h.endswith("_time_s") and
+                               h[:-len("_time_s")] + "_status" in self.validity_columns]
         self.status = self.table.raw["status"]
         self.ok = [s == "ok" for s in self.status]
         # Yes/no outcome columns (true/false cells: lock_in, alpha_divergence, recovered, ...), in
@@ -158,7 +161,8 @@ class Study:
         self.summary = Summary(summary, self) if inner and os.path.exists(summary) else None
 
     def numeric_outputs(self):
-        return [o for o in self.outputs if o in self.table.num]
+        """The numeric outputs drawn by default (the decision times only on request)."""
+        return [o for o in self.outputs if o in self.table.num and o not in self.decision_times]
 
     def trusted(self, column):
         """Per row: whether the value of `column` was decided in valid flow: its own validity
@@ -236,7 +240,8 @@ class Summary:
         self.outcomes = []  # probabilities are numbers here, not yes/no cells
         self.outcome_names = [c[: -len("_probability")] for c in header if c.endswith("_probability")]
         self.outcome_names.sort(key=lambda o: OUTCOME_ORDER.index(o) if o in OUTCOME_ORDER else len(OUTCOME_ORDER))
-        self.statistic_outputs = [c[len("mean_"):] for c in header if c.startswith("mean_")]
+        self.statistic_outputs = [c[len("mean_"):] for c in header if c.startswith("mean_") and
+                                  c[len("mean_"):] not in study.decision_times]
         self.bands = {}
         for o in self.outcome_names:
             self.bands[f"{o}_probability"] = (f"{o}_probability_low", f"{o}_probability_high")

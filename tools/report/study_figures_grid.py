@@ -223,7 +223,7 @@ def heat_figure(plt, study, x, y, output, facets, held, notes, fraction=False, b
         notes.append(note)
     if any(g[3].any() for g in grids):
         handles = [mpatches.Patch(facecolor="white", hatch="xxx", edgecolor="0.3",
-                                  label=f"{output} decided outside the model"),
+                                  label="not every value decided in valid flow"),
                    mpatches.Patch(facecolor="0.85", label="no value")]
         fig.legend(handles=handles, loc="upper right", bbox_to_anchor=(1.0, 0.0), fontsize=7, ncol=2)
     return fig

@@ -129,6 +129,26 @@ TEST(TrajectoryEvaluator, OutcomesAreTrueFalseColumnsApartFromStatus) {
   EXPECT_EQ(at(flown, "alpha_divergence_time_s"), at(flown, "final_time_s"));
 }
 
+// The run's terminal line counts outcomes decided outside the model, not rows: a flight whose
+// step budget runs out (not_converged) decided none of its three outcomes in valid flow; the
+// other flight is ok. A resume of the complete folder reads the same count back from results.csv.
+TEST(TrajectoryEvaluator, TheRunCountsOutcomesDecidedOutsideTheModel) {
+  json base = short_demo();
+  base["stop"]["max_time_s"] = 1.0;
+  test::TempDir dir("trajectory-untrusted");
+  const json study = {{"kind", "trajectory"}, {"base", base},
+                      {"parameters", json::array({{{"path", "integrator.max_steps"}, {"values", {3, 1000000}}}})}};
+  test::write_text(dir.path() / "study.json", study.dump());
+  const std::string run = "study " + (dir / "study.json") + " --threads 1 --out " + (dir / "out");
+  const auto first = test::run_cli(run);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_THAT(first.err, HasSubstr("results.csv: 2 rows, 3 outcomes decided outside the model\n"));
+  EXPECT_THAT(first.err, HasSubstr("done: 2/2 rows (100%)"));
+  const auto again = test::run_cli(run + " --resume");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_THAT(again.err, HasSubstr("2 rows (2 from the earlier run), 3 outcomes decided outside the model"));
+}
+
 TEST(TrajectoryEvaluator, BadScenarioInTheBaseIsASpecErrorBeforeAnyRun) {
   json base = short_demo();
   base["initial"]["spin_hzz"] = 3.0;

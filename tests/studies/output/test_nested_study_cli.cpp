@@ -93,6 +93,9 @@ TEST(NestedStudyCli, SummaryAggregatesEachOuterPointsInnerRows) {
     EXPECT_EQ(s[col.at("flagged_samples")], "0");  // the sleep kind flags nothing
     EXPECT_EQ(s[col.at("x_above_count")], std::to_string(above));
     EXPECT_EQ(s[col.at("x_above_count_ok")], std::to_string(above));
+    // No status column of its own: an outcome is decided in valid flow where the row is ok.
+    EXPECT_EQ(s[col.at("x_above_decided_ok")], std::to_string(ok));
+    EXPECT_EQ(s[col.at("x_above_decided_not_ok")], "0");
     const double n = static_cast<double>(ok), p = static_cast<double>(above) / n;
     EXPECT_NEAR(std::stod(s[col.at("x_above_probability")]), p, 1e-15);
     const double centre = (p + z * z / (2 * n)) / (1 + z * z / n);

@@ -211,6 +211,29 @@ TEST(PaperScenarios, EachOutcomeCarriesTheValidityOfTheFlightUntilItWasDecided) 
     EXPECT_EQ(s, Status::ok);
 }
 
+// A capture in valid flow followed by the flag: the blunt cone of configs/studies/lock-in-
+// probability.json (paper-blunt-fixed-cant.json) at 6 deg cant with one of its asymmetry draws
+// (sample 194, rounded: trim 0.228 deg, y0/d 0.00163, tilt 0.175 deg). Measured 2026-12-25: captured
+// at 21.11 s with every row ok, leeward_expansion_limit from 24.09 s as alpha grows to its
+// 18.3 deg peak: lock_in_status ok, peak_alpha_status and the flight's status flagged.
+TEST(PaperScenarios, ACaptureBeforeTheFlagIsTrusted) {
+  std::ifstream in(scenario("paper-blunt-fixed-cant.json"));
+  nlohmann::json j = nlohmann::json::parse(in);
+  j["initial"]["cant_deg"] = 6.0;
+  j["vehicle_overrides"] = {{"trim_angle_deg", 0.228}, {"cg_offset_y_over_d", 0.00163}, {"principal_axis_tilt_deg", 0.175}};
+  const FlightScenario s = parse_flight_scenario(j, std::string(SPINFIN_SOURCE_DIR) + "/configs/scenarios");
+  const auto aero = make_aero(s, "", 2);
+  const flight::FlightResult r = flight::fly(s.config, *aero, us1976());
+  ASSERT_TRUE(r.summary.lock_in);
+  EXPECT_NEAR(r.summary.lock_in_decided.time_s, 21.11, 0.3);
+  const auto flag = std::find_if(r.rows.begin(), r.rows.end(), [](const auto& w) { return w.status != Status::ok; });
+  ASSERT_NE(flag, r.rows.end());
+  EXPECT_GT(flag->time_s, r.summary.lock_in_decided.time_s + 1.0) << flag->time_s;
+  EXPECT_EQ(r.status, Status::leeward_expansion_limit) << r.message;
+  EXPECT_EQ(r.validity.lock_in, Status::ok);
+  EXPECT_EQ(r.validity.peak_alpha, Status::leeward_expansion_limit);
+}
+
 // Paper, four-fin system: "The results of the trajectory simulation for the four-fin system
 // closely agree with those presented in Fig. 8 for the case of linear roll moment coefficient due
 // to fin cant only". The four-fin scenario flies the full nonlinear fin model (the fixed pair
