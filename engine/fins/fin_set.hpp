@@ -56,6 +56,21 @@ struct FinSet {
   std::vector<Fin> fins;
 };
 
+// What the fin model covers (docs/fins.md, "What the fin model covers"); vehicle and scenario
+// files outside it are refused. Cant of a fin (its fixed cant, a control cant, the cant limit),
+// deg: the windward face is an attached oblique shock, whose largest deflection is 34 deg at the
+// lowest surface Mach of the shipped flights (about 3), and the fin's incidence is its cant plus
+// the cross-flow angle; `spinfin fins --cant` has the same range.
+inline constexpr double kMaxCantDeg = 30.0;
+// Size of a fin: the body's surface flow at the fin's station is applied over the whole fin, so
+// the fin must stay near the surface. Its span (a planform's span from the surface) at most the
+// base radius, 0.5 calibers; an area-only fin at most the area of a square of that side,
+// 1/pi of S = pi Rb^2 (the paper's fins: 0.01 S). The shock layer at the base of a 10 deg cone is
+// 1.26 / 0.31 / 0.13 base radii thick at Mach 3 / 8 / 20 (Taylor-Maccoll shock angles 21.7 /
+// 13.0 / 11.3 deg, `spinfin cone`): beyond one base radius a fin is mostly outside it.
+inline constexpr double kMaxSpanCalibers = 0.5;
+inline constexpr double kMaxAreaFraction = 0.3183098861837907;  // 1 / pi
+
 // Cant of fin `fin` when the movable pair is at control cant `control_cant` (rad).
 inline double effective_cant(const Fin& fin, double control_cant) {
   return fin.movable ? fin.cant + control_cant : fin.cant;

@@ -13,6 +13,7 @@
 #include "engine/core/number_text.hpp"
 #include "engine/core/status.hpp"
 #include "engine/core/units.hpp"
+#include "engine/fins/fin_set.hpp"
 #include "engine/fins/fits.hpp"
 #include "studies/kinds/kinds.hpp"
 #include "studies/spec/spec_error.hpp"
@@ -38,7 +39,7 @@ class FinsEvaluator final : public Evaluator {
   std::vector<InputSpec> inputs() const override {
     return {{"mach", "free-stream Mach number (> 1)", true, {}, true, NumberRange{gas::kMinMach, gas::kMaxMach, false, false, "supersonic free stream, within the perfect-gas solvers' range"}},
             {"alpha_deg", "total incidence, deg, in [0, 60]", true, {}, true, NumberRange{0.0, 60.0, false, false, "total incidence in degrees"}},
-            {"cant_deg", "control cant of the movable fins, deg (default 0)", false, 0.0, true, NumberRange{-30.0, 30.0, false, false, "control cant in degrees"}},
+            {"cant_deg", "control cant of the movable fins, deg (default 0)", false, 0.0, true, NumberRange{-fins::kMaxCantDeg, fins::kMaxCantDeg, false, false, "control cant in degrees, the range the fin model covers"}},
             {"roll_deg", "vehicle roll orientation phi for cn_yaw / cm_pitch, deg (default 0)", false, 0.0, true, NumberRange{-360.0, 360.0, false, false, "roll in degrees"}},
             {"entropy", "body surface entropy model: \"sharp\", \"blunt\" or \"auto\"", false, std::string(body::entropy_model_name(body::kDefaultEntropyModel)), false, std::nullopt},
             {"reynolds_per_m", "free-stream unit Reynolds number, 1/m, for the auto entropy model (default: Re 1e6 on the base diameter)", false, nullptr, true, NumberRange{0.0, kInfinity, true, true, "unit Reynolds number"}},

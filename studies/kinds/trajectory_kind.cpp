@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "engine/core/units.hpp"
+#include "engine/fins/fin_set.hpp"
 #include "studies/kinds/kinds.hpp"
 #include "studies/scenario/scenario_flight.hpp"
 #include "studies/spec/spec_error.hpp"
@@ -67,7 +68,7 @@ class TrajectoryEvaluator final : public Evaluator {
     } catch (const std::exception&) {
       return;  // validate_base reports what is wrong with the base
     }
-    base["aero"]["cant_max_deg"] = std::min(45.0, std::max(grid_top, cant));
+    base["aero"]["cant_max_deg"] = std::min(fins::kMaxCantDeg, std::max(grid_top, cant));
   }
 
   void validate_base(const nlohmann::json& base) const override {

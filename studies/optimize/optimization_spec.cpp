@@ -8,6 +8,7 @@
 
 #include "studies/design/design.hpp"
 #include "studies/optimize/optimization_parts.hpp"
+#include "studies/spec/file_kind.hpp"
 #include "studies/spec/hash.hpp"
 #include "studies/spec/spec_reader.hpp"
 
@@ -216,6 +217,7 @@ OptimizationSpec parse_optimization(const nlohmann::json& doc, const fs::path& b
 
 OptimizationSpec load_optimization(const fs::path& file) {
   const nlohmann::json doc = read_json_file(file, "");
+  require_file_kind(doc, FileKind::optimization, file.string());
   return parse_optimization(doc, file.parent_path().empty() ? fs::path(".") : file.parent_path());
 }
 

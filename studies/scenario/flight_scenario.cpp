@@ -1,10 +1,14 @@
 #include "studies/scenario/flight_scenario.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "engine/core/units.hpp"
+#include "engine/fins/fin_set.hpp"
 #include "engine/flight/trajectory.hpp"
 #include "studies/scenario/scenario_readers.hpp"
+#include "studies/spec/file_kind.hpp"
 #include "studies/spec/hash.hpp"
 #include "studies/spec/json_file.hpp"
 #include "studies/spec/limits.hpp"
@@ -53,7 +57,7 @@ void read_initial(const json& j, FlightScenario& s) {
   // Bounded so the rates in rad/s stay finite (a spin of 1e308 Hz overflowed to inf).
   i.body_rates = {2.0 * kPi * r.number("spin_hz", 0.0, -1e6, 1e6), deg_to_rad(r.number("pitch_rate_deg_s", 0.0, -1e8, 1e8)),
                   deg_to_rad(r.number("yaw_rate_deg_s", 0.0, -1e8, 1e8))};
-  i.cant = deg_to_rad(r.number("cant_deg", 0.0, -45.0, 45.0));
+  i.cant = deg_to_rad(r.number("cant_deg", 0.0, -fins::kMaxCantDeg, fins::kMaxCantDeg));
   r.finish();
 }
 
@@ -62,7 +66,7 @@ void read_control(const json& j, FlightScenario& s) {
   flight::RollControl& c = s.config.control;
   c.enabled = r.boolean("enabled", true);
   c.gain_s = r.number("gain_s", 0.0, 0.0, kInf);
-  c.cant_limit = deg_to_rad(r.number("cant_limit_deg", 10.0, 0.0, 45.0));
+  c.cant_limit = deg_to_rad(r.number("cant_limit_deg", 10.0, 0.0, fins::kMaxCantDeg));
   c.cant_rate_limit = deg_to_rad(r.number("cant_rate_limit_deg_s", 1e6, 0.0, kInf, true));
   c.time_constant_s = r.number("time_constant_s", 0.02, 0.0, kInf, true);
   if (const json* sched = r.child("spin_schedule")) {
@@ -137,6 +141,28 @@ void check_memory(const FlightScenario& s, bool tables) {
     fail("/aero", "mach_nodes x alpha nodes x cant_nodes x roll_nodes: " + why + "; use fewer nodes");
 }
 
+// Cants that change nothing or that the fins cannot take are refused with their key: an
+// initial cant beyond the cant limit, and, on a table vehicle without a movable fin, a control
+// cant (initial.cant_deg) or a roll control (on by default), which would act on no fin.
+void check_cants(const json& j, const FlightScenario& s, bool tables) {
+  const flight::RollControl& c = s.config.control;
+  const double cant = s.config.initial.cant;
+  const auto value = [&]() -> const json* { return &j.at("initial").at("cant_deg"); };
+  if (std::abs(cant) > c.cant_limit * (1.0 + 1e-12))
+    fail("/initial/cant_deg", "beyond /control/cant_limit_deg = " + json(rad_to_deg(c.cant_limit)).dump() +
+                                  " (the movable fins cannot be canted past their limit)", value());
+  if (!tables || !s.vehicle) return;
+  const auto& fins = s.vehicle->fins.fins;
+  if (std::any_of(fins.begin(), fins.end(), [](const fins::Fin& f) { return f.movable; })) return;
+  if (cant != 0.0)
+    fail("/initial/cant_deg", "the vehicle has no movable fin, so a cant of the movable fins changes nothing (mark "
+                              "fins \"movable\": true, or give the fins their own cant_deg)", value());
+  if (c.enabled)
+    fail(j.contains("control") && j["control"].contains("enabled") ? "/control/enabled" : "/control",
+         "the roll control is on (the default) but the vehicle has no movable fin to cant: set \"control\": "
+         "{\"enabled\": false}, or mark fins \"movable\": true");
+}
+
 }  // namespace
 
 FlightScenario parse_flight_scenario(const json& j, const std::string& base_dir) {
@@ -170,6 +196,7 @@ FlightScenario parse_flight_scenario(const json& j, const std::string& base_dir)
   if (const json* x = top.child("integrator")) read_integrator(*x, s);
   if (const json* x = top.child("resonance")) read_resonance(*x, s);
   top.finish();
+  check_cants(j, s, tables);
   check_memory(s, tables);
   if (tables) {  // the tables' options complete: bad grids fail here, before any table build
     complete_cant_grid(s);
@@ -185,6 +212,7 @@ FlightScenario parse_flight_scenario(const json& j, const std::string& base_dir)
 
 FlightScenario load_flight_scenario(const std::string& path) {
   const json j = read_json_file(path, "");
+  require_file_kind(j, FileKind::scenario, path);
   try {
     return parse_flight_scenario(j, std::filesystem::path(path).parent_path().string());
   } catch (const std::invalid_argument& e) {

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "engine/core/units.hpp"
+#include "engine/fins/fin_set.hpp"
 #include "studies/scenario/scenario_readers.hpp"
 
 namespace spinfin::studies::scenario_json {
@@ -32,7 +33,7 @@ void read_aero_tables(Reader& r, const std::string& base_dir, FlightScenario& s)
   t.fin_grid.alpha = default_alpha_grid(deg_to_rad(r.number("alpha_max_deg", 40.0, 0.0, 80.0, true)));
   t.fin_grid.roll_count = static_cast<int>(r.integer("roll_nodes", 36, 4, 720));
   // Cant grid: the control's range unless given (read after /control, see parse_flight_scenario).
-  if (r.has("cant_max_deg")) t.fin_grid.cant = {deg_to_rad(r.number("cant_max_deg", 0.0, 0.0, 45.0, true))};
+  if (r.has("cant_max_deg")) t.fin_grid.cant = {deg_to_rad(r.number("cant_max_deg", 0.0, 0.0, fins::kMaxCantDeg, true))};
   t.fin_grid.cant.push_back(static_cast<double>(r.integer("cant_nodes", 5, 2, 64)));  // completed later
   if (r.has("reynolds_per_m")) t.reynolds_per_metre = r.number("reynolds_per_m", 1e6, 0.0, 1e12, true);
   const std::string cache = r.text("cache_dir", "");

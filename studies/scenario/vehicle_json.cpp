@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/core/units.hpp"
+#include "studies/spec/file_kind.hpp"
 #include "studies/spec/json_file.hpp"
 #include "studies/spec/notice.hpp"
 #include "studies/spec/spec_error.hpp"
@@ -134,7 +135,7 @@ VehicleSpec parse_vehicle(const json& j, const std::string& where) {
                     "leading_edge_sweep_deg"});
     fins::Fin fin;
     fin.roll_position = deg_to_rad(f.number("roll_deg", -360.0, 360.0));
-    fin.cant = deg_to_rad(f.number("cant_deg", -45.0, 45.0, 0.0));
+    fin.cant = deg_to_rad(f.number("cant_deg", -fins::kMaxCantDeg, fins::kMaxCantDeg, 0.0));
     fin.movable = f.boolean("movable", false);
     // "station": "base" (default) or calibers from the nose tip: the fin's centre of pressure
     // for an area-only fin, the root trailing edge for a planform.
@@ -152,7 +153,7 @@ VehicleSpec parse_vehicle(const json& j, const std::string& where) {
       fins::Planform pf;
       pf.root_chord = f.number("root_chord_calibers", 1e-6, 100.0);
       pf.tip_chord = f.number("tip_chord_calibers", 0.0, 100.0, pf.root_chord);
-      pf.span = f.number("span_calibers", 1e-6, 100.0);
+      pf.span = f.number("span_calibers", 1e-6, fins::kMaxSpanCalibers);
       pf.sweep = deg_to_rad(f.number("leading_edge_sweep_deg", 0.0, 79.9, 0.0));
       // Surface flow and arms at the area centroid; chords taken along the axis (cos theta_c ~ 1).
       const double leading_edge = station - pf.root_chord;
@@ -185,7 +186,7 @@ VehicleSpec parse_vehicle(const json& j, const std::string& where) {
       continue;
     }
     fin.station = station;
-    fin.area_fraction = f.number("area_fraction", 0.0, 10.0, 0.01);
+    fin.area_fraction = f.number("area_fraction", 0.0, fins::kMaxAreaFraction, 0.01);
     fin.roll_arm = f.number("roll_arm_calibers", 0.0, 10.0, 0.5);
     if (f.has("axial_arm_calibers")) {
       fin.axial_arm = f.number("axial_arm_calibers", -100.0, 100.0);
@@ -196,12 +197,23 @@ VehicleSpec parse_vehicle(const json& j, const std::string& where) {
     }
     v.fins.fins.push_back(fin);
   }
+  // Two fins at one roll position would be one fin of twice the area, computed as two.
+  for (std::size_t i = 0; i < v.fins.fins.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k) {
+      const double apart = std::remainder(v.fins.fins[i].roll_position - v.fins.fins[k].roll_position, 2.0 * kPi);
+      if (std::abs(apart) < 1e-9)
+        top.fail("fins[" + std::to_string(i) + "].roll_deg",
+                 "value " + fmt(rad_to_deg(v.fins.fins[i].roll_position)) + " is the roll position of fins[" +
+                     std::to_string(k) + "]: two fins cannot share one");
+    }
   v.canonical = j.dump();
   return v;
 }
 
 VehicleSpec load_vehicle(const std::string& path) {
-  return parse_vehicle(read_json_file(path, ""), path);
+  const json j = read_json_file(path, "");
+  require_file_kind(j, FileKind::vehicle, path);
+  return parse_vehicle(j, path);
 }
 
 }  // namespace spinfin::studies

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "studies/scenario/fin_layout.hpp"
+#include "studies/spec/file_kind.hpp"
 #include "studies/spec/hash.hpp"
 #include "studies/spec/spec_design.hpp"
 #include "studies/spec/spec_parameters.hpp"
@@ -294,6 +295,7 @@ Study parse_study(const nlohmann::json& doc, const ParseOptions& options) {
 
 Study load_study(const fs::path& file, bool require_available_kind) {
   const nlohmann::json doc = read_json_file(file, "");
+  require_file_kind(doc, FileKind::study, file.string());
   ParseOptions o;
   o.base_dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
   o.require_available_kind = require_available_kind;

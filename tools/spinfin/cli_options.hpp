@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/body/crossflow.hpp"
+#include "engine/fins/fin_set.hpp"
 #include "engine/gas/perfect_gas.hpp"
 #include "tools/spinfin/cli_common.hpp"
 
@@ -64,7 +65,7 @@ inline const NumberOption kFinMach{"--mach", "free-stream Mach number (> 1)",
 inline const NumberOption kFinAlpha{"--alpha", "total angle of attack, deg, in [0, 60]",
                                     {0.0, 60.0, false, false, "total incidence in degrees"}, true};
 inline const NumberOption kFinCant{"--cant", "control cant of the movable fins, deg (default 0)",
-                                   {-30.0, 30.0, false, false, "control cant in degrees"}};
+                                   {-fins::kMaxCantDeg, fins::kMaxCantDeg, false, false, "control cant in degrees, the range the fin model covers"}};
 
 // The body's surface entropy model: names and default ("auto") are the engine's (engine/body/entropy_model.hpp).
 inline std::string entropy_name(body::EntropyModel m) { return std::string(body::entropy_model_name(m)); }

@@ -1,0 +1,160 @@
+// Inputs that would change nothing or lie outside what the models cover are refused before
+// anything runs (exit 2, one line naming the JSON key, the value and the reason), a file of the
+// wrong kind is named with the command that takes it, and no shipped configuration is refused
+// (issue 27 items 4 and 5).
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "studies/optimize/optimization_spec.hpp"
+#include "studies/scenario/flight_scenario.hpp"
+#include "studies/scenario/vehicle_json.hpp"
+#include "studies/spec/spec.hpp"
+#include "tests/studies/study_test_support.hpp"
+#include "tests/support/run_cli.hpp"
+
+namespace spinfin::test {
+namespace {
+
+using nlohmann::json;
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+json read(const std::string& relative) { return json::parse(slurp(source_path(relative))); }
+
+// A scenario of configs/scenarios written beside its vehicle file's folder layout (the vehicle
+// named by absolute path), changed by `edit`, then `spinfin fly`: exit code and stderr.
+CliResult fly_edited(const TempDir& dir, const std::string& scenario, const std::function<void(json&)>& edit) {
+  json s = read("configs/scenarios/" + scenario);
+  if (s["vehicle"].is_string()) s["vehicle"] = source_path("configs/scenarios/" + s["vehicle"].get<std::string>());
+  edit(s);
+  write_text(dir.path() / "s.json", s.dump());
+  return run_cli("fly " + (dir / "s.json") + " --out " + (dir / "out"));
+}
+
+void expect_refused(const CliResult& r, const std::vector<std::string>& parts) {
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(lines_of(r.err).size(), 1u) << r.err;
+  EXPECT_EQ(r.err.rfind("spinfin: error: ", 0), 0u) << r.err;
+  for (const std::string& p : parts) EXPECT_THAT(r.err, HasSubstr(p));
+}
+
+// RVRTV's fins with none movable (the vehicle's four fins, "movable": false).
+json fixed_fins() {
+  json fins = read("configs/vehicles/rvrtv.json")["fins"];
+  for (json& f : fins) f["movable"] = false;
+  return fins;
+}
+
+TEST(CliRefusedInputs, ACantOnAVehicleWithoutMovableFinsIsRefused) {
+  TempDir dir("refused-cant");
+  // Without control: the fixed cant of the (absent) movable fins would change nothing.
+  expect_refused(fly_edited(dir, "rvrtv-uncontrolled.json", [](json& s) {
+                   s["vehicle_overrides"] = {{"fins", fixed_fins()}};
+                   s["initial"]["cant_deg"] = 3.0;
+                 }),
+                 {"/initial/cant_deg: the vehicle has no movable fin", "(value: 3.0)"});
+  // With control (RVRTV controlled: on): the controller would cant no fin.
+  expect_refused(fly_edited(dir, "rvrtv-controlled.json", [](json& s) {
+                   s["vehicle_overrides"] = {{"fins", fixed_fins()}};
+                   s["initial"]["cant_deg"] = 0.0;
+                 }),
+                 {"/control", "no movable fin to cant", "\"enabled\": false"});
+  // The same vehicle with its cant at 0 and no control flies.
+  const CliResult ok = fly_edited(dir, "rvrtv-uncontrolled.json", [](json& s) {
+    s["vehicle_overrides"] = {{"fins", fixed_fins()}};
+    s["initial"]["cant_deg"] = 0.0;
+    s["stop"]["max_time_s"] = 0.5;
+  });
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
+
+TEST(CliRefusedInputs, AnInitialCantBeyondTheCantLimitIsRefused) {
+  TempDir dir("refused-limit");
+  // rvrtv-uncontrolled: control.cant_limit_deg 5.
+  expect_refused(fly_edited(dir, "rvrtv-uncontrolled.json", [](json& s) { s["initial"]["cant_deg"] = -8.0; }),
+                 {"/initial/cant_deg: beyond /control/cant_limit_deg = 5.0", "(value: -8.0)"});
+  const CliResult at = fly_edited(dir, "rvrtv-uncontrolled.json", [](json& s) {
+    s["initial"]["cant_deg"] = 5.0;  // at the limit: flies
+    s["stop"]["max_time_s"] = 0.5;
+  });
+  EXPECT_EQ(at.exit_code, 0) << at.err;
+}
+
+// The vehicle checks, through `spinfin fins --vehicle` (the vehicle file's own key paths) and
+// through a scenario (the scenario's pointer).
+TEST(CliRefusedInputs, FinsOutsideTheFinModelAreRefused) {
+  TempDir dir("refused-fins");
+  const auto fins_of = [&](const std::function<void(json&)>& edit) {
+    json v = read("configs/vehicles/rvrtv.json");
+    edit(v);
+    write_text(dir.path() / "v.json", v.dump());
+    return run_cli("fins --vehicle " + (dir / "v.json") + " --mach 3 --alpha 2");
+  };
+  expect_refused(fins_of([](json& v) { v["fins"][2]["cant_deg"] = 45.0; }),
+                 {"fins[2].cant_deg: value 45 is outside the allowed range [-30, 30]"});
+  expect_refused(fins_of([](json& v) { v["fins"][3]["roll_deg"] = -270.0; }),  // = +90, fins[2]
+                 {"fins[3].roll_deg: value -270 is the roll position of fins[2]: two fins cannot share one"});
+  expect_refused(fins_of([](json& v) { v["fins"][0]["area_fraction"] = 0.6; }),
+                 {"fins[0].area_fraction: value 0.6 is outside the allowed range [0, 0.31831"});
+  expect_refused(fins_of([](json& v) {
+                   v["fins"][1].erase("area_fraction");
+                   v["fins"][1].erase("roll_arm_calibers");
+                   v["fins"][1]["root_chord_calibers"] = 0.3;
+                   v["fins"][1]["span_calibers"] = 0.8;
+                 }),
+                 {"fins[1].span_calibers: value 0.8 is outside the allowed range [1e-06, 0.5]"});
+  // The control cant of `spinfin fins` has the same range as a fin's own cant.
+  expect_refused(run_cli("fins --vehicle " + source_path("configs/vehicles/rvrtv.json") + " --mach 3 --alpha 2 --cant 40"),
+                 {"--cant", "40"});
+  // In a scenario the key is the scenario's: the override that set it.
+  expect_refused(fly_edited(dir, "rvrtv-uncontrolled.json", [](json& s) {
+                   json fins = read("configs/vehicles/rvrtv.json")["fins"];
+                   fins[3]["cant_deg"] = 45.0;
+                   s["vehicle_overrides"] = {{"fins", fins}};
+                 }),
+                 {"/vehicle_overrides/fins/3/cant_deg: value 45 is outside the allowed range [-30, 30]"});
+}
+
+TEST(CliRefusedInputs, TheWrongKindOfFileIsNamed) {
+  const std::string vehicle = source_path("configs/vehicles/rvrtv.json");
+  const std::string scenario = source_path("configs/scenarios/rvrtv-controlled.json");
+  const std::string study = source_path("configs/studies/default.json");
+  const std::string optimization = source_path("configs/optimize/fin-sizing.json");
+  TempDir dir("wrong-kind");
+  const std::string out = " --out " + (dir / "out");
+  expect_refused(run_cli("fly " + vehicle + out), {"/: '" + vehicle + "' is a vehicle description, not a flight scenario: "
+                                                   "spinfin fins --vehicle and spinfin table --vehicle take it"});
+  expect_refused(run_cli("fly " + study + out), {"is a study, not a flight scenario: spinfin study takes it"});
+  expect_refused(run_cli("fly " + optimization + out), {"is an optimization, not a flight scenario: spinfin optimize takes it"});
+  expect_refused(run_cli("study " + scenario + out), {"'" + scenario + "' is a flight scenario, not a study: spinfin fly takes it"});
+  expect_refused(run_cli("study " + optimization + out), {"is an optimization, not a study: spinfin optimize takes it"});
+  expect_refused(run_cli("optimize " + study + out), {"is a study, not an optimization: spinfin study takes it"});
+  expect_refused(run_cli("fins --vehicle " + scenario + " --mach 3 --alpha 2"),
+                 {"is a flight scenario, not a vehicle description: spinfin fly takes it"});
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+}
+
+// Every shipped configuration parses with its own loader (the checks above refuse none of them).
+TEST(CliRefusedInputs, NoShippedConfigurationIsRefused) {
+  const fs::path configs = source_path("configs");
+  std::size_t checked = 0;
+  for (const auto& [folder, load] : std::vector<std::pair<std::string, std::function<void(const fs::path&)>>>{
+           {"scenarios", [](const fs::path& p) { (void)studies::load_flight_scenario(p.string()); }},
+           {"vehicles", [](const fs::path& p) { (void)studies::load_vehicle(p.string()); }},
+           {"studies", [](const fs::path& p) { (void)studies::load_study(p); }},
+           {"optimize", [](const fs::path& p) { (void)studies::load_optimization(p); }}})
+    for (const auto& entry : fs::directory_iterator(configs / folder)) {
+      if (entry.path().extension() != ".json") continue;
+      EXPECT_NO_THROW(load(entry.path())) << entry.path();
+      ++checked;
+    }
+  EXPECT_GE(checked, 20u);  // 8 scenarios, 5 vehicles, 6 studies, 1 optimization
+}
+
+}  // namespace
+}  // namespace spinfin::test
