@@ -54,13 +54,17 @@ constexpr std::optional<Status> status_named(std::string_view name) {
 }
 
 // How far a result is from the model's valid range, for combining statuses: vacuum-limited
-// leeward faces are mild, a detached shock or a fin planform correction held at its limit worse, subsonic local flow (supersonic method
-// invalid) worse still, anything else (no root, non-convergence, errors, and a table clamped at
-// its edge: the model was not evaluated at that condition at all) worst.
+// leeward faces and leeward body pressures held at the expansion floor are mild (what they
+// replace is below 0.7% of the windward pressure where the shipped flights first meet them:
+// docs/resonance-metrics.md, "What each flag does"), a detached shock or a fin planform
+// correction held at its limit worse, subsonic local flow (supersonic method invalid) worse
+// still, anything else (no root, non-convergence, errors, and a table clamped at its edge: the
+// model was not evaluated at that condition at all) worst.
 constexpr int status_severity(Status s) {
   switch (s) {
     case Status::ok: return 0;
     case Status::vacuum_limit: return 1;
+    case Status::leeward_expansion_limit: return 1;
     case Status::detached: return 2;
     case Status::planform_limit: return 2;
     case Status::subsonic_surface: return 3;

@@ -37,8 +37,9 @@ namespace spinfin::fins {
 // 2: roll damping, planforms, shock_expansion; 3: the conical windward face reads the shared
 // tangent-cone table (gas::ConeTable); 4: the fins' pitch damping (FinSetLoads::pitch_damping);
 // 5: the fins' Magnus side force and yaw moment (FinSetLoads::magnus_*); 6: the in-plane
-// roll-rate normal force and pitching moment (FinSetLoads::roll_rate_*).
-inline constexpr int kFinModelRevision = 6;
+// roll-rate normal force and pitching moment (FinSetLoads::roll_rate_*); 7: the statuses of a node
+// combined with leeward_expansion_limit as mild as vacuum_limit (status_severity, issue 27).
+inline constexpr int kFinModelRevision = 7;
 
 // The body's surface flow for one free-stream Mach and incidence (rad).
 struct SurfaceFlowModel {

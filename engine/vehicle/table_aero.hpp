@@ -28,8 +28,9 @@
 namespace spinfin::vehicle {
 
 // Bump when the body's pressure model or its table changes so stale body table files are rebuilt
-// (the spinfin version is in the key too).
-inline constexpr int kBodyTableRevision = 1;
+// (the spinfin version is in the key too). 2: node statuses combined with leeward_expansion_limit
+// as mild as vacuum_limit (status_severity, issue 27).
+inline constexpr int kBodyTableRevision = 2;
 
 struct TableAeroOptions {
   // Axial station of the moment reference (the mass centre), calibers aft of the nose tip: the

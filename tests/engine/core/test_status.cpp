@@ -29,5 +29,19 @@ TEST(StatusNames, EveryStatusRoundTripsAndNamesAreDistinct) {
   EXPECT_FALSE(status_named("bogus").has_value());
 }
 
+// The order of the flags (docs/resonance-metrics.md, "What each flag does"): the leeward body
+// pressure held at its floor is as mild as a leeward fin face at vacuum (what it replaces is
+// below 0.7% of the windward pressure where the shipped flights meet it), milder than a
+// detached fin shock, which is milder than a subsonic surface and a clamped table.
+TEST(StatusSeverity, LeewardFloorIsMildAndATableEdgeWorst) {
+  EXPECT_EQ(status_severity(Status::leeward_expansion_limit), status_severity(Status::vacuum_limit));
+  EXPECT_EQ(worse_status(Status::leeward_expansion_limit, Status::detached), Status::detached);
+  EXPECT_EQ(worse_status(Status::detached, Status::leeward_expansion_limit), Status::detached);
+  EXPECT_EQ(worse_status(Status::leeward_expansion_limit, Status::vacuum_limit), Status::leeward_expansion_limit);  // tie: the first
+  EXPECT_EQ(worse_status(Status::subsonic_surface, Status::outside_table), Status::outside_table);
+  EXPECT_GT(status_severity(Status::subsonic_surface), status_severity(Status::detached));
+  EXPECT_GT(status_severity(Status::leeward_expansion_limit), status_severity(Status::ok));
+}
+
 }  // namespace
 }  // namespace spinfin

@@ -176,32 +176,37 @@ TEST(PaperScenarios, TwoFinLinearControlsLockInNonlinearDiverges) {
 
 // Validity per outcome (docs/resonance-metrics.md): each outcome has the status of the flight up
 // to the moment it was decided. Measured 2026-12-25: the nonlinear two-fin flight meets the
-// leeward expansion floor at 19.42 s (alpha ~ 14 deg) and is captured at 19.76 s: its lock-in
-// was decided under that flag. The linear two-fin flight's spin leaves the band for good at
+// leeward flags at 19.42 s (alpha 12.0 deg, Mach 19.1) and is captured at 19.76 s: its lock-in
+// was decided under them. The linear two-fin flight's spin leaves the band for good at
 // 19.085 s, before its first flag (19.36 s, near its 14 deg peak at 19.86 s): its pass was
 // decided in valid flow while the whole flight's status is leeward_expansion_limit. RVRTV
 // uncontrolled is ok throughout (captured at 4.28 s).
 TEST(PaperScenarios, EachOutcomeCarriesTheValidityOfTheFlightUntilItWasDecided) {
   const auto first_flag = [](const flight::FlightResult& r) {
-    const auto it = std::find_if(r.rows.begin(), r.rows.end(), [](const auto& w) { return w.status != Status::ok; });
-    return it == r.rows.end() ? HUGE_VAL : it->time_s;
+    return std::find_if(r.rows.begin(), r.rows.end(), [](const auto& w) { return w.status != Status::ok; });
   };
   const flight::FlightResult& non = flown("paper-two-fin-nonlinear.json").result;
   ASSERT_TRUE(non.summary.lock_in);
-  EXPECT_LT(first_flag(non), non.summary.lock_in_decided.time_s);
+  const auto non_flag = first_flag(non);
+  ASSERT_NE(non_flag, non.rows.end());
+  EXPECT_LT(non_flag->time_s, non.summary.lock_in_decided.time_s);
   EXPECT_NEAR(non.summary.lock_in_decided.time_s, 19.76, 0.3);
-  EXPECT_EQ(non.validity.lock_in, Status::leeward_expansion_limit);
-  EXPECT_EQ(non.validity.peak_alpha, Status::leeward_expansion_limit);
+  // The mild leeward flags (vacuum_limit, leeward_expansion_limit) alone until the capture: the
+  // first of them; the peak (30.82 s) comes after the fins' shock detaches (30.66 s).
+  EXPECT_EQ(non.validity.lock_in, non_flag->status);
+  EXPECT_EQ(non.validity.peak_alpha, Status::detached);
+  EXPECT_EQ(non.status, Status::outside_table) << non.message;  // below its table's Mach grid from 45.6 s
 
   const flight::FlightResult& lin = flown("paper-two-fin-linear.json").result;
   ASSERT_FALSE(lin.summary.lock_in);
-  EXPECT_EQ(lin.status, Status::leeward_expansion_limit) << lin.message;
-  EXPECT_LT(lin.summary.lock_in_decided.time_s, first_flag(lin));
+  ASSERT_NE(lin.status, Status::ok) << lin.message;
+  ASSERT_NE(first_flag(lin), lin.rows.end());
+  EXPECT_LT(lin.summary.lock_in_decided.time_s, first_flag(lin)->time_s);
   EXPECT_NEAR(lin.summary.lock_in_decided.time_s, 19.085, 0.3);
   EXPECT_EQ(lin.validity.lock_in, Status::ok);
   EXPECT_EQ(lin.validity.lock_in_margin, Status::ok);  // its smallest score, 18.49 s, before the flag too
-  EXPECT_EQ(lin.validity.peak_alpha, Status::leeward_expansion_limit);
-  EXPECT_EQ(lin.validity.alpha_divergence, Status::leeward_expansion_limit);  // needs the whole flight
+  EXPECT_EQ(lin.validity.peak_alpha, lin.status);        // 19.86 s, inside the flagged stretch
+  EXPECT_EQ(lin.validity.alpha_divergence, lin.status);  // needs the whole flight
 
   const flight::FlightResult& rv = flown("rvrtv-uncontrolled.json").result;
   ASSERT_TRUE(rv.summary.lock_in);
@@ -214,8 +219,9 @@ TEST(PaperScenarios, EachOutcomeCarriesTheValidityOfTheFlightUntilItWasDecided) 
 // A capture in valid flow followed by the flag: the blunt cone of configs/studies/lock-in-
 // probability.json (paper-blunt-fixed-cant.json) at 6 deg cant with one of its asymmetry draws
 // (sample 194, rounded: trim 0.228 deg, y0/d 0.00163, tilt 0.175 deg). Measured 2026-12-25: captured
-// at 21.11 s with every row ok, leeward_expansion_limit from 24.09 s as alpha grows to its
-// 18.3 deg peak: lock_in_status ok, peak_alpha_status and the flight's status flagged.
+// at 21.11 s with every row ok, the leeward flags (vacuum_limit, leeward_expansion_limit) from
+// 24.05 s as alpha grows to its 18.3 deg peak: lock_in_status ok, peak_alpha_status and the
+// flight's status flagged.
 TEST(PaperScenarios, ACaptureBeforeTheFlagIsTrusted) {
   std::ifstream in(scenario("paper-blunt-fixed-cant.json"));
   nlohmann::json j = nlohmann::json::parse(in);
@@ -229,9 +235,9 @@ TEST(PaperScenarios, ACaptureBeforeTheFlagIsTrusted) {
   const auto flag = std::find_if(r.rows.begin(), r.rows.end(), [](const auto& w) { return w.status != Status::ok; });
   ASSERT_NE(flag, r.rows.end());
   EXPECT_GT(flag->time_s, r.summary.lock_in_decided.time_s + 1.0) << flag->time_s;
-  EXPECT_EQ(r.status, Status::leeward_expansion_limit) << r.message;
+  EXPECT_NE(r.status, Status::ok) << r.message;
   EXPECT_EQ(r.validity.lock_in, Status::ok);
-  EXPECT_EQ(r.validity.peak_alpha, Status::leeward_expansion_limit);
+  EXPECT_NE(r.validity.peak_alpha, Status::ok);
 }
 
 // Paper, four-fin system: "The results of the trajectory simulation for the four-fin system
