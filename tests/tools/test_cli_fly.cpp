@@ -35,8 +35,19 @@ TEST(CliFly, DemoScenarioWritesTrajectoryAndSummary) {
   const nlohmann::json summary = nlohmann::json::parse(sj);
   for (const char* key : {"peak_alpha_deg", "time_in_resonance_s", "lock_in", "alpha_divergence",
                           "final_spin_hz", "max_fin_normal_force_N", "status", "recovered",
-                          "lock_in_margin", "lock_in_margin_time_s"})
+                          "lock_in_margin", "lock_in_margin_time_s", "lock_in_time_s", "lock_in_status",
+                          "alpha_divergence_time_s", "alpha_divergence_status", "recovered_time_s", "recovered_status",
+                          "peak_alpha_status", "lock_in_margin_status", "max_fin_normal_force_time_s",
+                          "max_fin_normal_force_status"})
     EXPECT_TRUE(summary.contains(key)) << key;
+  // Each outcome's decision lies within the flight, and with every row ok each was decided in
+  // valid flow (docs/resonance-metrics.md, "Validity per outcome").
+  for (const char* outcome : {"lock_in", "alpha_divergence", "recovered"}) {
+    const double t = summary[std::string(outcome) + "_time_s"].get<double>();
+    EXPECT_GE(t, 0.0) << outcome;
+    EXPECT_LE(t, summary["final_time_s"].get<double>()) << outcome;
+    EXPECT_EQ(summary[std::string(outcome) + "_status"], "ok") << outcome;
+  }
   EXPECT_EQ(summary["status"], "ok");
   for (const char* outcome : {"lock_in", "alpha_divergence", "recovered"})
     EXPECT_TRUE(summary[outcome].is_boolean()) << outcome;
