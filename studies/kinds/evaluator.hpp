@@ -108,6 +108,10 @@ class Evaluator {
   // parameter value applied alone (spec_values.hpp). The default checks the declared ranges of
   // the inputs present (check_input_ranges).
   virtual void validate_base(const nlohmann::json& base) const { check_input_ranges(base); }
+  // Legal values of a base document far outside the cases the models were checked on, as warnings
+  // ("POINTER: value V is above U: why (source)", pointers inside the document), never errors;
+  // called like validate_base. Default: none.
+  virtual std::vector<std::string> unusual_inputs(const nlohmann::json& /*base*/) const { return {}; }
   // Throws SpecError at /base/KEY for a present numeric input outside its declared range.
   void check_input_ranges(const nlohmann::json& base) const;
   // Output columns: numbers, or yes/no outcomes (OutputColumn::boolean: 1 / 0 here, true / false

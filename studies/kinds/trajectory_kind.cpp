@@ -11,6 +11,7 @@
 #include "engine/fins/fin_set.hpp"
 #include "studies/kinds/kinds.hpp"
 #include "studies/scenario/scenario_flight.hpp"
+#include "studies/scenario/unusual_inputs.hpp"
 #include "studies/spec/spec_error.hpp"
 #include "studies/spec/spec_reader.hpp"
 
@@ -76,6 +77,13 @@ class TrajectoryEvaluator final : public Evaluator {
       (void)parse_flight_scenario(base);
     } catch (const std::invalid_argument& e) {
       throw SpecError("/base", std::string("not a valid flight scenario: ") + e.what());
+    }
+  }
+  std::vector<std::string> unusual_inputs(const nlohmann::json& base) const override {
+    try {
+      return unusual_scenario_inputs(parse_flight_scenario(base));
+    } catch (const std::exception&) {
+      return {};  // validate_base says what is wrong
     }
   }
   // Outcomes (lock_in, alpha_divergence, recovered) are their own columns, true / false; the

@@ -31,6 +31,7 @@ nlohmann::ordered_json study_record(const Study& study, const Shard& shard, std:
   }
   r["columns"] = study.columns();
   r["column_units"] = column_units(study);
+  if (!study.warnings.empty()) r["warnings"] = study.warnings;  // legal but unusual values (docs/studies.md)
   r["study"] = nlohmann::ordered_json::parse(study.resolved.dump());
   return r;
 }

@@ -20,6 +20,7 @@
 #include "spinfin/version.hpp"
 #include "studies/output/output_error.hpp"
 #include "studies/output/output_lock.hpp"
+#include "studies/scenario/unusual_inputs.hpp"
 #include "studies/spec/hash.hpp"
 #include "studies/spec/json_file.hpp"
 
@@ -202,6 +203,7 @@ nlohmann::ordered_json flight_summary_json(const flight::FlightResult& r) {
 nlohmann::ordered_json flight_summary_json(const flight::FlightResult& r, const FlightScenario& s) {
   nlohmann::ordered_json j = flight_summary_json(r);
   j["damping"] = damping_summary_json(s, r);
+  if (const auto w = unusual_scenario_inputs(s); !w.empty()) j["warnings"] = w;  // legal but unusual values
   j["scenario_hash"] = hash_text(s.hash);
   j["spinfin_version"] = kVersion;
   return j;

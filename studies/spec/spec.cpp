@@ -238,7 +238,9 @@ Study parse_study(const nlohmann::json& doc, const ParseOptions& options) {
   // The kind's own document checks (vehicle, scenario) are not kind-independent rules.
   if (s.evaluator && options.require_available_kind) {
     s.evaluator->validate_base(s.base);
-    check_parameter_values(s, doc);
+    for (const std::string& w : s.evaluator->unusual_inputs(s.base)) s.warnings.push_back("/base" + w);
+    for (const std::string& w : check_parameter_values(s, doc))
+      if (std::find(s.warnings.begin(), s.warnings.end(), w) == s.warnings.end()) s.warnings.push_back(w);
   }
 
   check_design(s);

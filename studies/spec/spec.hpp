@@ -80,6 +80,9 @@ struct Study {
   std::shared_ptr<const Evaluator> evaluator;  // null only when parsed without requiring the kind
   // One line each for what was accepted but is said differently now (an output's old name).
   std::vector<std::string> notices;
+  // Legal but unusual values of the base or of a parameter (Evaluator::unusual_inputs), each
+  // once: said on stderr by `spinfin study` and kept in study.json's "warnings".
+  std::vector<std::string> warnings;
   nlohmann::json resolved;  // the canonical resolved study (written to study.json, hashed)
   std::uint64_t hash = 0;   // json_hash(resolved)
 

@@ -60,8 +60,10 @@ std::vector<Candidate> distribution_candidates(const Distribution& d, const std:
 
 }  // namespace
 
-void check_parameter_values(const Study& study, const nlohmann::json& doc) {
-  if (!study.evaluator) return;
+std::vector<std::string> check_parameter_values(const Study& study, const nlohmann::json& doc) {
+  std::vector<std::string> warnings;
+  if (!study.evaluator) return warnings;
+  const std::vector<std::string> of_base = study.evaluator->unusual_inputs(study.base);
   const std::vector<const Parameter*> params = study.sample_parameters();
   for (std::size_t i = 0; i < params.size(); ++i) {
     const Parameter& p = *params[i];
@@ -85,8 +87,12 @@ void check_parameter_values(const Study& study, const nlohmann::json& doc) {
       } catch (const std::invalid_argument& e) {
         throw SpecError(where, "with " + p.path.text + " = " + short_dump(value) + ": " + e.what());
       }
+      for (const std::string& w : study.evaluator->unusual_inputs(trial))  // those of this value, not the base's
+        if (std::find(of_base.begin(), of_base.end(), w) == of_base.end())
+          warnings.push_back(where + ": with " + p.path.text + " = " + short_dump(value) + ": /base" + w);
     }
   }
+  return warnings;
 }
 
 }  // namespace spinfin::studies

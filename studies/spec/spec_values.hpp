@@ -10,7 +10,9 @@
 
 namespace spinfin::studies {
 
-// `doc` is the study document as written (to tell a "values" list from a "range").
-void check_parameter_values(const Study& study, const nlohmann::json& doc);
+// `doc` is the study document as written (to tell a "values" list from a "range"). Returns the
+// warnings of the values that are legal but unusual (Evaluator::unusual_inputs), each naming
+// the value: "/parameters/0/values/2: with initial.cant_deg = 12: /base/initial/cant_deg: ...".
+std::vector<std::string> check_parameter_values(const Study& study, const nlohmann::json& doc);
 
 }  // namespace spinfin::studies

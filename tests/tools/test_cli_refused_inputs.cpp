@@ -12,6 +12,7 @@
 
 #include "studies/optimize/optimization_spec.hpp"
 #include "studies/scenario/flight_scenario.hpp"
+#include "studies/scenario/unusual_inputs.hpp"
 #include "studies/scenario/vehicle_json.hpp"
 #include "studies/spec/spec.hpp"
 #include "tests/studies/study_test_support.hpp"
@@ -120,6 +121,36 @@ TEST(CliRefusedInputs, FinsOutsideTheFinModelAreRefused) {
                  {"/vehicle_overrides/fins/3/cant_deg: value 45 is outside the allowed range [-30, 30]"});
 }
 
+// Legal but unusual values are warned about, not refused: on stderr, in summary.json and in
+// study.json, naming the key (and for a study the parameter value that gives it).
+TEST(CliRefusedInputs, UnusualValuesAreWarnedAbout) {
+  TempDir dir("unusual");
+  const CliResult fly = fly_edited(dir, "rvrtv-uncontrolled.json", [](json& s) {
+    s["vehicle_overrides"] = {{"trim_angle_deg", 5.0}};
+    s["stop"]["max_time_s"] = 0.2;
+  });
+  ASSERT_EQ(fly.exit_code, 0) << fly.err;
+  const std::string trim = "/vehicle/trim_angle_deg: value 5 is above 3: 3 times the paper's 1 deg nonrolling trim";
+  EXPECT_THAT(fly.err, HasSubstr("spinfin fly: warning: " + trim + "\n"));
+  const json summary = json::parse(slurp(dir.path() / "out" / "summary.json"));
+  EXPECT_EQ(summary["warnings"], json::array({trim}));
+
+  json base = read("configs/scenarios/rvrtv-uncontrolled.json");
+  base["vehicle"] = source_path("configs/vehicles/rvrtv.json");
+  base["stop"]["max_time_s"] = 0.2;
+  base["control"]["cant_limit_deg"] = 15.0;
+  const json study = {{"kind", "trajectory"}, {"base", base},
+                      {"parameters", json::array({{{"path", "initial.cant_deg"}, {"values", {2, 12}}}})}};
+  write_text(dir.path() / "study.json", study.dump());
+  const CliResult run = run_cli("study " + (dir / "study.json") + " --out " + (dir / "st"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string cant = "/parameters/0/values/1: with initial.cant_deg = 12: /base/initial/cant_deg: value 12 is above 10: "
+                           "beyond the paper's largest fin cant, 10 deg";
+  EXPECT_THAT(run.err, HasSubstr("spinfin study: warning: " + cant + "\n"));
+  EXPECT_EQ(run.err.find("values/0"), std::string::npos) << "2 deg is usual";
+  EXPECT_EQ(json::parse(slurp(dir.path() / "st" / "study.json"))["warnings"], json::array({cant}));
+}
+
 TEST(CliRefusedInputs, TheWrongKindOfFileIsNamed) {
   const std::string vehicle = source_path("configs/vehicles/rvrtv.json");
   const std::string scenario = source_path("configs/scenarios/rvrtv-controlled.json");
@@ -139,14 +170,19 @@ TEST(CliRefusedInputs, TheWrongKindOfFileIsNamed) {
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
 }
 
-// Every shipped configuration parses with its own loader (the checks above refuse none of them).
+// Every shipped configuration parses with its own loader (the checks above refuse none of them)
+// and holds no unusual value (no warning).
 TEST(CliRefusedInputs, NoShippedConfigurationIsRefused) {
   const fs::path configs = source_path("configs");
   std::size_t checked = 0;
   for (const auto& [folder, load] : std::vector<std::pair<std::string, std::function<void(const fs::path&)>>>{
-           {"scenarios", [](const fs::path& p) { (void)studies::load_flight_scenario(p.string()); }},
-           {"vehicles", [](const fs::path& p) { (void)studies::load_vehicle(p.string()); }},
-           {"studies", [](const fs::path& p) { (void)studies::load_study(p); }},
+           {"scenarios", [](const fs::path& p) {
+              EXPECT_EQ(studies::unusual_scenario_inputs(studies::load_flight_scenario(p.string())), std::vector<std::string>{});
+            }},
+           {"vehicles", [](const fs::path& p) {
+              EXPECT_EQ(studies::unusual_vehicle_inputs(studies::load_vehicle(p.string()), ""), std::vector<std::string>{});
+            }},
+           {"studies", [](const fs::path& p) { EXPECT_EQ(studies::load_study(p).warnings, std::vector<std::string>{}); }},
            {"optimize", [](const fs::path& p) { (void)studies::load_optimization(p); }}})
     for (const auto& entry : fs::directory_iterator(configs / folder)) {
       if (entry.path().extension() != ".json") continue;

@@ -24,6 +24,7 @@
 #include "studies/output/output_lock.hpp"
 #include "studies/scenario/flight_output.hpp"
 #include "studies/scenario/flight_scenario.hpp"
+#include "studies/scenario/unusual_inputs.hpp"
 #include "tools/spinfin/cli_common.hpp"
 
 namespace spinfin::cli {
@@ -65,6 +66,8 @@ void register_fly(CLI::App& app) {
       ->check(number_in(0, 1024, false, false, "thread count"));
   cmd->callback([o] {
     const studies::FlightScenario s = studies::load_flight_scenario(o->scenario);
+    for (const std::string& w : studies::unusual_scenario_inputs(s))  // legal, but far from the checked cases
+      std::fprintf(stderr, "spinfin fly: warning: %s\n", w.c_str());
     // The output folder before the flight, so a bad or busy --out costs nothing; held to the end.
     const std::filesystem::path dir(o->out_dir);
     const studies::OutputLock lock = studies::OutputLock::folder(dir);

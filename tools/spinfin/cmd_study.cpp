@@ -59,6 +59,8 @@ void register_study(CLI::App& app) {
     const studies::Study study = studies::load_study(o->study_file);
     if (studies::notices_enabled())
       for (const std::string& n : study.notices) std::fprintf(stderr, "spinfin study: note: %s\n", n.c_str());
+    if (studies::notices_enabled() && !o->quiet)
+      for (const std::string& w : study.warnings) std::fprintf(stderr, "spinfin study: warning: %s\n", w.c_str());
     studies::RunOptions run;
     run.threads = o->threads;
     run.resume = o->resume;
