@@ -20,5 +20,9 @@ std::unique_ptr<Evaluator> make_sleep_evaluator();       // sleep_kind.cpp
 // rosenbrock, disk (x^2 + y^2), line (x + y) of (x + shift, y + shift): the optimizer's
 // analytic problem through the study machinery.
 std::unique_ptr<Evaluator> make_rosenbrock_evaluator();  // rosenbrock_kind.cpp
+// Test-only kind `limit_state`: inputs capacity, z1, z2 (0), a1, a2 (1), sleep_ms (0); outputs cost (= capacity), load
+// (a1 z1 + a2 z2), failure_margin (capacity - load), failure (margin < 0): a chance constraint
+// with a closed-form optimum.
+std::unique_ptr<Evaluator> make_limit_state_evaluator();  // limit_state_kind.cpp
 
 }  // namespace spinfin::studies

@@ -15,6 +15,7 @@ std::vector<KindInfo> evaluation_kinds() {
       {"shock", "weak oblique shock on a wedge", make_shock_evaluator, false},
       {"sleep", "test-only trivial evaluator", make_sleep_evaluator, true},
       {"rosenbrock", "test-only analytic problem of the optimizer tests", make_rosenbrock_evaluator, true},
+      {"limit_state", "test-only linear limit state of normal loads (chance constraints)", make_limit_state_evaluator, true},
   };
   const char* test = std::getenv("SPINFIN_TEST_EVALUATORS");
   const bool with_test = test != nullptr && std::strcmp(test, "1") == 0;

@@ -44,7 +44,7 @@ std::optional<Json> lock_in_json(const OptimizationSpec& spec, const std::vector
 // The sample set seen by one design: how many samples locked in (when the kind says), and the
 // worst sample's row.
 void add_samples(const OptimizationSpec& spec, const StudyProblem& problem, const Record& r, Json& j) {
-  if (!spec.samples) return;
+  if (!spec.samples || spec.chance) return;  // a chance-constrained run reports its certificate's draws instead
   const StudyProblem::Samples s = problem.samples(r.case_index, r.x);
   const auto outputs = spec.evaluator->outputs();
   const auto names = problem.metric_names();

@@ -37,6 +37,7 @@ std::vector<std::size_t> metric_order(const HistoryLayout& layout) {
 
 std::vector<std::string> HistoryLayout::columns() const {
   std::vector<std::string> c;
+  if (stages) c.push_back("stage");
   if (!case_column.empty()) c.push_back(case_column);
   c.insert(c.end(), {"start", "evaluation"});
   c.insert(c.end(), variables.begin(), variables.end());
@@ -61,6 +62,7 @@ HistoryLayout history_layout(const OptimizerSettings& settings, const std::vecto
 }
 
 void append_history_row(std::string& out, const HistoryLayout& layout, const Record& r) {
+  if (layout.stages) append_integer(out, r.stage), out += ',';
   if (!layout.case_column.empty()) out += layout.case_texts[r.case_index], out += ',';
   append_integer(out, r.start);
   out += ',';
@@ -102,6 +104,7 @@ std::vector<Record> read_history(const std::string& text, const std::string& fil
     if (f.size() != width) throw damaged("has " + std::to_string(f.size()) + " fields, not " + std::to_string(width));
     Record r;
     std::size_t k = 0;
+    if (layout.stages && !read_index(f[k++], r.stage)) throw damaged("has no stage index");
     if (!layout.case_column.empty()) {
       const auto it = std::find(layout.case_texts.begin(), layout.case_texts.end(), f[k++]);
       if (it == layout.case_texts.end()) throw damaged("names no case of this optimization");

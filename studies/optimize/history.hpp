@@ -1,7 +1,7 @@
 #pragma once
 // DIR/history.csv: every evaluation of every start, in (case, start, evaluation) order.
 //
-//   [case,] start, evaluation, <variables>, objective, <the other metrics>, max_violation,
+//   [stage,] [case,] start, evaluation, <variables>, objective, <the other metrics>, max_violation,
 //   feasible, status, message
 //
 // Numbers in the shortest form that reads back to the same double (studies/output/csv.hpp), so
@@ -20,6 +20,7 @@ namespace spinfin::studies {
 inline constexpr const char* kHistoryFile = "history.csv";
 
 struct HistoryLayout {
+  bool stages = false;                   // a chance-constrained run: the stage of each row first
   std::string case_column;               // "" without cases
   std::vector<std::string> case_texts;   // each case's value as the column shows it
   std::vector<std::string> variables;

@@ -26,6 +26,7 @@ namespace spinfin::studies {
 
 // One objective call of one start: a history row.
 struct Record {
+  std::uint64_t stage = 0;  // a chance-constrained run's sample-set stage (run_chance.hpp); 0 otherwise
   std::size_t case_index = 0;
   std::uint64_t start = 0;
   std::uint64_t evaluation = 0;  // index within the start, from 0

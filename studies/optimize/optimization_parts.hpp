@@ -16,6 +16,13 @@ void resolved_terms(const OptimizationSpec& spec, const nlohmann::json& doc, nlo
 void parse_settings(const nlohmann::json& doc, OptimizationSpec& spec);
 void resolved_settings(const OptimizerSettings& settings, nlohmann::json& resolved);
 
+// A constraint with "probability_max" -> its Term (chance_<output>) and bound (optimization_chance.cpp).
+MetricBound parse_chance_constraint(const nlohmann::json& c, const std::string& ptr, OptimizationSpec& spec);
+// "chance" (stages, target_fraction, stratify, certificate) -> spec.chance, after the terms;
+// refuses chance constraints without a monte_carlo sample set, and "chance" without them.
+void parse_chance(const nlohmann::json& doc, OptimizationSpec& spec);
+void resolved_chance(const OptimizationSpec& spec, nlohmann::json& resolved);
+
 // The value of a design output on a candidate document (its vehicle's fins); throws
 // std::invalid_argument when the document has no vehicle description.
 double design_output_value(DesignOutput d, const nlohmann::json& candidate);

@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "studies/optimize/chance_settings.hpp"
 #include "studies/optimize/settings.hpp"
 #include "studies/spec/spec.hpp"
 
@@ -36,6 +37,7 @@ struct Term {
   double quantile = 0.5;                     // Aggregate::quantile
   bool low_is_bad = false;                   // the bad end of the output (where it is first used)
   std::string column;                        // e.g. max_peak_alpha_deg, q90_peak_alpha_deg, fin_area_m2
+  std::optional<ChanceTerm> chance;          // a chance constraint's smoothed quantile (column chance_<output>)
 };
 
 struct OptimizationSpec {
@@ -49,6 +51,7 @@ struct OptimizationSpec {
   std::optional<Study> samples;             // the frozen sample set; none: the candidate alone
   std::optional<Study> fresh_samples;       // the same parameters, another design: the best design's check
   std::vector<Term> terms;                  // the metrics, in Problem::metric_names() order
+  std::optional<ChanceSettings> chance;     // with chance constraints: the stages and the certificate
   OptimizerSettings settings;               // objective / constraints index `terms`
   nlohmann::json resolved;                  // canonical resolved form (optimization.json, hash)
   std::uint64_t hash = 0;

@@ -107,8 +107,12 @@ void parse_terms(const nlohmann::json& doc, OptimizationSpec& s) {
   for (std::size_t i = 0; i < cs.size(); ++i) {
     const std::string ptr = pointer_join("/constraints", i);
     const nlohmann::json& c = require_object(cs[i], ptr);
-    allow_only(c, ptr, {"output", "min", "max", "aggregate", "quantile", "scale"});
+    allow_only(c, ptr, {"output", "min", "max", "aggregate", "quantile", "scale", "probability_max", "confidence"});
     require_key(c, "output", ptr);
+    if (c.contains("probability_max") || c.contains("confidence")) {
+      s.settings.constraints.push_back(parse_chance_constraint(c, ptr, s));
+      continue;
+    }
     if (c.contains("min") == c.contains("max"))
       throw SpecError(ptr, "give exactly one of 'min' (output >= min) and 'max' (output <= max)", &c);
     MetricBound b;
@@ -128,6 +132,11 @@ void resolved_terms(const OptimizationSpec& s, const nlohmann::json&, nlohmann::
   const auto term_json = [&](std::size_t k) {
     const Term& t = s.terms[k];
     nlohmann::json j = {{"output", t.output}, {"column", t.column}};
+    if (t.chance) {
+      j["probability_max"] = t.chance->probability_max;
+      j["confidence"] = t.chance->confidence;
+      return j;
+    }
     if (t.design == DesignOutput::none && s.samples) {
       j["aggregate"] = aggregate_name(t.aggregate);
       if (t.aggregate == Aggregate::quantile) j["quantile"] = t.quantile;
@@ -139,7 +148,8 @@ void resolved_terms(const OptimizationSpec& s, const nlohmann::json&, nlohmann::
   r["constraints"] = nlohmann::json::array();
   for (const MetricBound& b : s.settings.constraints) {
     nlohmann::json j = term_json(b.metric);
-    j[b.lower ? "min" : "max"] = b.bound;
+    const auto& chance = s.terms[b.metric].chance;
+    if (!chance || !chance->boolean) j[b.lower ? "min" : "max"] = b.bound;  // a true/false output fails when true
     j["scale"] = b.scale;
     r["constraints"].push_back(std::move(j));
   }

@@ -1,7 +1,9 @@
 #include "studies/optimize/run_optimization.hpp"
 
+#include "studies/optimize/answer_text.hpp"
 #include "studies/optimize/best_design.hpp"
 #include "studies/optimize/optimization_folder.hpp"
+#include "studies/optimize/run_chance.hpp"
 #include "studies/optimize/study_problem.hpp"
 #include "studies/output/output_lock.hpp"
 #include "studies/spec/hash.hpp"
@@ -53,6 +55,7 @@ class RunObserver final : public OptimizationObserver {
 }  // namespace
 
 OptimizeSummary run_optimization(const OptimizationSpec& spec, const OptimizeOptions& options, OptimizeProgress& progress) {
+  if (spec.chance) return run_chance_optimization(spec, options, progress);
   const auto t0 = Clock::now();
   const OutputLock lock = OutputLock::folder(options.out_dir);  // one writer per folder, until the end
   const StudyProblem problem(spec, options.threads, options.batches);
@@ -83,7 +86,9 @@ OptimizeSummary run_optimization(const OptimizationSpec& spec, const OptimizeOpt
   OptimizeSummary summary;
   summary.evaluations = observer.done();
   summary.replayed = observer.replayed();
-  if (const auto best = overall_best(spec, trace)) summary.feasible = best->assessment.feasible, summary.best_objective = best->assessment.objective;
+  const std::optional<Record> best = overall_best(spec, trace);
+  if (best) summary.feasible = best->assessment.feasible, summary.best_objective = best->assessment.objective;
+  summary.answer = answer_lines(spec, best, nullptr);
   summary.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return summary;
 }

@@ -7,6 +7,9 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "studies/optimize/optimization_spec.hpp"
 #include "studies/optimize/optimize_progress.hpp"
@@ -29,6 +32,8 @@ struct OptimizeSummary {
   bool feasible = false;          // a feasible design was found
   double best_objective = NAN;    // its objective (or the least infeasible one's)
   double seconds = 0.0;
+  std::optional<bool> certified;  // a chance-constrained run: whether its design was certified
+  std::vector<std::string> answer;  // the design in words and units, the certificate (answer_text.hpp)
 };
 
 OptimizeSummary run_optimization(const OptimizationSpec& spec, const OptimizeOptions& options, OptimizeProgress& progress);

@@ -6,6 +6,7 @@
 
 #include "studies/aggregate/aggregate.hpp"
 #include "studies/design/design.hpp"
+#include "studies/optimize/chance_estimate.hpp"
 #include "studies/optimize/optimization_parts.hpp"
 #include "studies/run/runner.hpp"
 
@@ -32,11 +33,17 @@ std::string status_and_message(const Row& r) {
 }
 }  // namespace
 
-StudyProblem::StudyProblem(const OptimizationSpec& spec, int threads, BatchRunner batches)
-    : spec_(spec), threads_(threads), batches_(std::move(batches)) {
-  if (spec.samples) {
+StudyProblem::StudyProblem(const OptimizationSpec& spec, int threads, BatchRunner batches,
+                           std::shared_ptr<const ChanceStage> stage)
+    : spec_(spec), threads_(threads), batches_(std::move(batches)), stage_(std::move(stage)) {
+  if (spec.chance && !stage_) throw std::invalid_argument("StudyProblem: a chance-constrained optimization needs its stage");
+  if (stage_) {
+    sample_values_ = stage_->draws.values;
+  } else if (spec.samples) {
     const Design design(*spec.samples);
     for (std::uint64_t i = 0; i < design.size(); ++i) sample_values_.push_back(design.sample(i));
+  }
+  if (spec.samples) {
     const auto outputs = spec.evaluator->outputs();
     for (std::size_t k = 0; k < outputs.size(); ++k)
       if (outputs[k].name == "lock_in") lock_in_output_ = k;
@@ -52,6 +59,11 @@ std::vector<std::string> StudyProblem::metric_names() const {
     names.push_back("samples_not_ok");
     if (worst_term_) names.push_back("worst_sample");
     if (lock_in_output_) names.push_back("lock_in_samples");
+  }
+  if (stage_) {
+    for (const Term& t : spec_.terms)
+      if (t.chance) names.push_back("p_" + t.output);
+    names.push_back("failed_samples");
   }
   return names;
 }
@@ -100,6 +112,12 @@ Evaluation StudyProblem::aggregate_rows(const Samples& s) const {
       e.metrics.push_back(design_output_value(t.design, s.candidate));
       continue;
     }
+    if (t.chance) {
+      const double q = chance_metric(t, s.rows);
+      missing = missing || !std::isfinite(q);
+      e.metrics.push_back(q);
+      continue;
+    }
     std::vector<double> v;
     for (const Row& r : s.rows) v.push_back(r.values[t.output_index]);
     const bool complete = std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
@@ -123,7 +141,34 @@ Evaluation StudyProblem::aggregate_rows(const Samples& s) const {
     for (const Row& r : s.rows) count += r.values[*lock_in_output_] > 0.5 ? 1 : 0;
     e.metrics.push_back(count);
   }
+  if (stage_) {
+    const std::vector<double>& w = stage_->draws.weights;
+    std::vector<bool> any(s.rows.size(), false);
+    for (const Term& t : spec_.terms) {
+      if (!t.chance) continue;
+      double p = 0.0;
+      for (std::size_t i = 0; i < s.rows.size(); ++i)
+        if (chance_fails(*t.chance, s.rows[i].values)) p += w[i], any[i] = true;
+      e.metrics.push_back(p);
+    }
+    e.metrics.push_back(static_cast<double>(std::count(any.begin(), any.end(), true)));
+  }
   return e;
+}
+
+double StudyProblem::chance_metric(const Term& t, const std::vector<Row>& rows) const {
+  const ChanceTerm& c = *t.chance;
+  std::vector<double> m;
+  for (const Row& r : rows) {
+    const double v = r.values[t.output_index];
+    if (!std::isfinite(v)) return NAN;
+    if (c.boolean) m.push_back(c.margin ? v : (v > 0.5 ? -1.0 : 1.0));
+    else m.push_back(c.upper ? c.threshold - v : v - c.threshold);
+  }
+  const std::vector<double>& w = stage_->draws.weights;
+  const double q = smoothed_quantile(m, w, spec_.chance->level(c, stage_->round), chance_bandwidth(m, w, m.size()));
+  if (c.boolean) return q;
+  return c.upper ? c.threshold - q : c.threshold + q;
 }
 
 Evaluation StudyProblem::evaluate(std::size_t case_index, const std::vector<double>& x) const {

@@ -12,6 +12,12 @@
 // A candidate fails (its terms NaN, status error, message saying which sample and why) when its
 // document cannot be made or a term's output has no value on some sample; a sample whose status
 // is not ok but which has values counts, and the candidate's status is the worst of its samples'.
+//
+// A chance-constrained run (spec.chance) evaluates over the draws of one stage (ChanceStage: the
+// first n draws of the design, weighted when stratified): a chance term is the smoothed quantile
+// of its margin at the round's level (chance_estimate.hpp), read as the output's own quantile
+// (chance_<output>), and after the other metrics come each chance term's weighted failure
+// estimate p_<output> and failed_samples (draws failing any chance constraint).
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -19,6 +25,7 @@
 #include <nlohmann/json.hpp>
 
 #include "studies/kinds/evaluator.hpp"
+#include "studies/optimize/chance_draws.hpp"
 #include "studies/optimize/optimization_spec.hpp"
 #include "studies/optimize/problem.hpp"
 #include "studies/run/runner.hpp"
@@ -29,11 +36,18 @@ namespace spinfin::studies {
 // interpolation between order statistics (Hyndman & Fan 1996 type 7, numpy's default).
 double aggregate(std::vector<double> values, Aggregate a, double q);
 
+// One stage of a chance-constrained run: its draws and the round whose level it is optimized to.
+struct ChanceStage {
+  SampleDraws draws;
+  std::uint64_t round = 0;
+};
+
 class StudyProblem final : public Problem {
  public:
   // `threads`: the arena size of each candidate's sample batch (0: all cores); `batches`
-  // evaluates the batches (empty: evaluate_batch).
-  StudyProblem(const OptimizationSpec& spec, int threads, BatchRunner batches = {});
+  // evaluates the batches (empty: evaluate_batch); `stage`: required when spec.chance is set.
+  StudyProblem(const OptimizationSpec& spec, int threads, BatchRunner batches = {},
+               std::shared_ptr<const ChanceStage> stage = nullptr);
   std::vector<std::string> metric_names() const override;
   Evaluation evaluate(std::size_t case_index, const std::vector<double>& x) const override;
 
@@ -48,6 +62,7 @@ class StudyProblem final : public Problem {
 
  private:
   Evaluation aggregate_rows(const Samples& s) const;
+  double chance_metric(const Term& t, const std::vector<Row>& rows) const;  // NaN when a value is missing
   std::shared_ptr<SharedCache> candidate_cache() const;
   static constexpr std::size_t kCandidatesPerCache = 32;
   const OptimizationSpec& spec_;
@@ -59,6 +74,7 @@ class StudyProblem final : public Problem {
   mutable std::size_t cache_uses_ = 0;
   std::optional<std::size_t> lock_in_output_;
   std::optional<std::size_t> worst_term_;  // the first aggregated (not design) term
+  std::shared_ptr<const ChanceStage> stage_;
 };
 
 }  // namespace spinfin::studies

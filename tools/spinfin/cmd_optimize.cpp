@@ -57,11 +57,16 @@ void register_optimize(CLI::App& app) {
     const studies::OptimizeSummary s = studies::run_optimization(spec, run, *progress);
     if (!o->quiet) {
       std::fprintf(stderr, "%s/best.json: %s, objective %.9g; %llu evaluations", o->out_dir.c_str(),
-                   s.feasible ? "best feasible design" : "no feasible design (the least infeasible one)",
+                   !s.feasible ? "no feasible design (the least infeasible one)"
+                   : s.certified ? (*s.certified ? "certified design" : "design NOT certified")
+                                 : "best feasible design",
                    s.best_objective, static_cast<unsigned long long>(s.evaluations));
       if (s.replayed) std::fprintf(stderr, " (%llu replayed from the earlier run)", static_cast<unsigned long long>(s.replayed));
       std::fprintf(stderr, " in %.1f s\n", s.seconds);
+      for (const std::string& line : s.answer) std::fprintf(stderr, "%s\n", line.c_str());
     }
+    // No feasible design, or a chance-constrained design without its certificate: not an answer.
+    if (!s.feasible || (s.certified && !*s.certified)) throw CLI::RuntimeError(1);
   });
 }
 
