@@ -50,6 +50,10 @@ CertificateAttempt certify(const OptimizationSpec& spec, const std::vector<doubl
     return first.low_is_bad ? v : -v;
   };
   a.csv = csv_header(set.columns());
+  a.output_max.assign(outputs.size(), NAN);
+  for (const Row& r : rows)
+    for (std::size_t k = 0; k < outputs.size(); ++k)
+      if (std::isfinite(r.values[k]) && !(r.values[k] <= a.output_max[k])) a.output_max[k] = r.values[k];
   for (std::size_t i = 0; i < rows.size(); ++i) {
     append_row(a.csv, i, draws.values[i], rows[i], outputs, set.output_indices);
     bool failed = false;

@@ -25,6 +25,7 @@ struct CertificateAttempt {
   double upper_bound = 1.0;
   bool certified = false;
   std::vector<double> x;          // the design flown
+  std::vector<double> output_max; // per evaluator output, the largest value over the fresh rows (NaN: none)
   std::string csv;                // the fresh rows (a study of the fresh set on the design writes these)
   nlohmann::ordered_json worst;   // the draw with the lowest margin of the first chance constraint
   nlohmann::ordered_json json() const;  // without the rows

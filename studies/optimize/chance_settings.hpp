@@ -56,6 +56,7 @@ struct ChanceSettings {
   double target_fraction = 0.25;      // the sets are optimized to this fraction of each probability_max
   std::optional<Stratification> stratify;
   CertificateSettings certificate;
+  std::vector<double> sweep; // a trade curve: one chance-constrained run per target (run_tradeoff.hpp)
   double target = 0.01;      // the certificate's: the smallest probability_max
   double confidence = 0.95;  // the largest confidence
   // The level the sets are optimized to at round r (0 the planned stages; each failed certificate

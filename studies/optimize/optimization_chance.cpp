@@ -137,7 +137,7 @@ void parse_chance(const nlohmann::json& doc, OptimizationSpec& s) {
   c.certificate.max_samples = 20000;
   const nlohmann::json empty = nlohmann::json::object();
   const nlohmann::json& j = doc.contains("chance") ? require_object(doc["chance"], "/chance") : empty;
-  allow_only(j, "/chance", {"stages", "target_fraction", "stratify", "certificate"});
+  allow_only(j, "/chance", {"stages", "target_fraction", "stratify", "certificate", "sweep"});
   const std::uint64_t n = s.samples->design.samples;
   if (j.contains("stages")) {
     const nlohmann::json& st = j["stages"];
@@ -164,6 +164,16 @@ void parse_chance(const nlohmann::json& doc, OptimizationSpec& s) {
                                                             " draws) must hold draws of both strata");
   }
   if (j.contains("certificate")) parse_certificate(j["certificate"], c);
+  if (j.contains("sweep")) {
+    const nlohmann::json& sw = j["sweep"];
+    if (!sw.is_array() || sw.empty()) throw SpecError("/chance/sweep", "must be a non-empty array of probability targets", &sw);
+    for (std::size_t i = 0; i < sw.size(); ++i) {
+      const double t = open_unit(sw[i], pointer_join("/chance/sweep", i));
+      if (!c.sweep.empty() && t >= c.sweep.back())
+        throw SpecError(pointer_join("/chance/sweep", i), "the targets must decrease (the curve from the largest risk down)", &sw[i]);
+      c.sweep.push_back(t);
+    }
+  }
   // Attempt a flies the monte_carlo draws of seed + a: none may be the optimized set's.
   const std::uint64_t seed = s.samples->design.seed;
   if (seed >= c.certificate.seed && seed - c.certificate.seed < c.certificate.max_attempts)
@@ -183,6 +193,7 @@ void resolved_chance(const OptimizationSpec& s, nlohmann::json& r) {
   nlohmann::json j = {{"stages", c.stages}, {"target_fraction", c.target_fraction},
                       {"certificate", {{"seed", c.certificate.seed}, {"samples", c.certificate.samples},
                                        {"max_attempts", c.certificate.max_attempts}, {"max_samples", c.certificate.max_samples}}}};
+  if (!c.sweep.empty()) j["sweep"] = c.sweep;
   if (c.stratify)
     j["stratify"] = {{"parameter", s.samples->parameters[c.stratify->parameter].path.text},
                      {"tail_from", c.stratify->tail_from}, {"tail_fraction", c.stratify->tail_fraction}};

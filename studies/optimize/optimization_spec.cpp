@@ -214,6 +214,8 @@ OptimizationSpec parse_optimization(const nlohmann::json& doc, const fs::path& b
   check_history_columns(s);
   s.resolved = resolved_form(s, doc);
   s.hash = json_hash(s.resolved);
+  s.source = doc;
+  s.source_dir = base_dir;
   return s;
 }
 

@@ -54,6 +54,8 @@ struct OptimizationSpec {
   std::optional<ChanceSettings> chance;     // with chance constraints: the stages and the certificate
   OptimizerSettings settings;               // objective / constraints index `terms`
   nlohmann::json resolved;                  // canonical resolved form (optimization.json, hash)
+  nlohmann::json source;                    // the file as read, and the folder its names are relative to
+  std::filesystem::path source_dir;         // (a target sweep parses one variant per target)
   std::uint64_t hash = 0;
 
   std::uint64_t sample_seed() const { return samples ? samples->design.seed : 0; }

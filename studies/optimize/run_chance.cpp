@@ -1,6 +1,7 @@
 #include "studies/optimize/run_chance.hpp"
 
 #include <chrono>
+#include <cmath>
 
 #include "studies/design/random.hpp"
 #include "studies/optimize/answer_text.hpp"
@@ -138,11 +139,16 @@ OptimizeSummary run_chance_optimization(const OptimizationSpec& spec, const Opti
   std::vector<CertificateAttempt> attempts;
   std::uint64_t fresh_flights = 0;
   std::string outcome;
+  double step = s.algorithm.initial_step;
   const auto run_stage = [&](StageResult st, const std::vector<double>* warm) {
     OptimizerSettings settings = s;
     if (warm) {
+      // One start from the last optimum, its first step shrunk with the sampling error the
+      // optimum moved by: sqrt(n_before / n) of the step before.
       settings.multistart.starts = 1;
       for (std::size_t i = 0; i < warm->size(); ++i) settings.variables[i].initial = (*warm)[i];
+      step *= std::sqrt(static_cast<double>(stages.back().samples) / static_cast<double>(st.samples));
+      settings.algorithm.initial_step = step;
     }
     observer.begin_stage(st.stage, settings.multistart.starts);
     st.trace = run_multistart(*st.problem, settings, cache, {options.threads, stage_key(spec, st.stage)}, observer);
@@ -150,8 +156,10 @@ OptimizeSummary run_chance_optimization(const OptimizationSpec& spec, const Opti
     stages.push_back(std::move(st));
     return stages.back().best && stages.back().best->assessment.feasible;
   };
+  // An earlier stage only warm-starts the next: a design it finds infeasible (a small set at a
+  // small level is its worst case) hands on its least infeasible one; the last stage decides.
   bool feasible = run_stage(current, nullptr);
-  for (std::size_t k = 1; feasible && k < chance.stages.size(); ++k)
+  for (std::size_t k = 1; stages.back().best && k < chance.stages.size(); ++k)
     feasible = run_stage(make_stage(k, 0, chance.stages[k]), &stages.back().best->x);
   while (feasible) {
     const StageResult& last = stages.back();
@@ -194,6 +202,9 @@ OptimizeSummary run_chance_optimization(const OptimizationSpec& spec, const Opti
     std::size_t k = 0;
     for (const Term& t : spec.terms)
       if (t.chance) certificate["failures_by_constraint"][t.output] = a.failures_by_constraint[k++];
+    certificate["fresh_max"] = Json::object();  // the peak of each numeric chance-constrained output over the fresh draws
+    for (const Term& t : spec.terms)
+      if (t.chance && !t.chance->boolean) certificate["fresh_max"][t.output] = a.output_max[t.chance->indicator];
     certificate["worst_fresh_sample"] = a.worst;
     certificate["rows"] = kCertificateSamplesFile;
     certificate["attempts"] = Json::array();

@@ -5,7 +5,8 @@
 //   stage s = 0, 1, ...: the first n_s draws of the sample design (chance_draws.hpp), the same
 //     for every candidate; NLopt on the smoothed quantiles (study_problem.hpp) at the round's
 //     level; stage 0 runs every start of the file, each later stage one start warm-started at
-//     the best design of the stage before;
+//     the best design of the stage before (its least infeasible one when none was feasible: only
+//     the last stage decides), its initial step sqrt(n_before / n) of the one before;
 //   certificate: the last stage's best design over a fresh set (certificate.hpp); certified ->
 //     done; else, while attempts and fresh flights remain, a new round: a stage on twice the draws
 //     at half the level, warm-started, and a certificate on the next fresh set.

@@ -20,6 +20,7 @@
 #include "studies/optimize/clopper_pearson.hpp"
 #include "tests/studies/study_test_support.hpp"
 #include "tests/support/cli_expect.hpp"
+#include "tests/support/png.hpp"
 #include "tests/support/run_cli.hpp"
 
 namespace spinfin::test {
@@ -131,7 +132,8 @@ TEST(CliOptimizeChance, AnInfeasibleOptimizationExitsOne) {
   const json best = json::parse(slurp(dir.path() / "i/best.json"));
   EXPECT_FALSE(best["feasible"].get<bool>());
   EXPECT_TRUE(best["certificate"].is_null());
-  EXPECT_THAT(best["note"].get<std::string>(), HasSubstr("no design meets the chance constraints on the 64 draws of stage 0"));
+  EXPECT_EQ(best["stages"].size(), 4u);  // an earlier stage only warm-starts the next: the last decides
+  EXPECT_THAT(best["note"].get<std::string>(), HasSubstr("no design meets the chance constraints on the 4096 draws of stage 3"));
 }
 
 TEST(CliOptimizeChance, SameBytesOnOneAndTwoThreads) {
@@ -161,6 +163,66 @@ TEST(CliOptimizeChance, ResumeAfterAKillGivesTheBytesOfAnUninterruptedRun) {
     EXPECT_EQ(slurp(dir.path() / "run" / f), slurp(dir.path() / "reference" / f)) << f;
 }
 
+// The trade curve: one certified run per target, each in its own folder, summarized in
+// tradeoff.csv. A second, numeric chance constraint (load <= 3, violated with probability
+// Phi(-3 / 1.044) = 0.2 % whatever the design) never binds; its peak over each certificate's
+// fresh draws is the curve's max_load column.
+TEST(CliOptimizeChance, ASweepOfTargetsIsTheTradeCurve) {
+  TempDir dir("opt-chance-sweep");
+  json opt = limit_state_optimization();
+  opt["samples"]["design"]["samples"] = 1024;
+  opt["chance"]["stages"] = {64, 1024};
+  opt["chance"]["sweep"] = {0.2, 0.1, 0.05};
+  opt["constraints"].push_back({{"output", "load"}, {"max", 3}, {"probability_max", 0.05}});
+  const CliResult r = optimize(dir, opt, "s", "--threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("3 of 3 targets certified"));
+  std::stringstream csv(slurp(dir.path() / "s/tradeoff.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "target,certified,capacity,max_cost,upper_bound,failures,fresh_samples,max_load,note");
+  double previous = 0;
+  for (const double target : {0.2, 0.1, 0.05}) {
+    ASSERT_TRUE(std::getline(csv, line));
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) f.push_back(cell);
+    ASSERT_GE(f.size(), 8u) << line;
+    EXPECT_EQ(std::stod(f[0]), target);
+    EXPECT_EQ(f[1], "true") << line;
+    const double capacity = std::stod(f[2]);
+    EXPECT_GT(capacity, previous) << "a smaller risk needs a larger capacity";
+    previous = capacity;
+    EXPECT_LE(studies::normal_cdf(-capacity / kSigma), target) << line;  // the closed-form probability
+    EXPECT_LE(std::stod(f[4]), target);
+    // Each point is its own run, with its files; the row is its best.json and certificate rows.
+    std::ostringstream folder;
+    folder << "s/target-" << target;
+    const json best = json::parse(slurp(dir.path() / folder.str() / "best.json"));
+    EXPECT_EQ(best["best"]["variables"]["capacity"].get<double>(), capacity);
+    EXPECT_EQ(best["certificate"]["target"].get<double>(), target);
+    std::stringstream rows(slurp(dir.path() / folder.str() / "certificate-samples.csv"));
+    std::getline(rows, line);
+    double peak = -1e300;
+    for (std::string row; std::getline(rows, row);) {
+      std::stringstream cells(row);
+      std::string cell;
+      for (int k = 0; k < 5; ++k) std::getline(cells, cell, ',');  // sample, z1, z2, cost, load
+      peak = std::max(peak, std::stod(cell));
+    }
+    EXPECT_EQ(std::stod(f[7]), peak);
+  }
+  const CliResult plot = run_cli("plot " + (dir / "s"));
+  ASSERT_EQ(plot.exit_code, 0) << plot.err;
+  EXPECT_EQ(plot.out, (dir / "s/tradeoff.png") + "\n");
+  EXPECT_GT(read_png(dir.path() / "s/tradeoff.png").width, 500u);
+  // The same sweep again: refused without --resume, unchanged with it.
+  EXPECT_EQ(optimize(dir, opt, "s", "--quiet").exit_code, 2);
+  const std::string before = slurp(dir.path() / "s/tradeoff.csv");
+  ASSERT_EQ(optimize(dir, opt, "s", "--quiet --resume").exit_code, 0);
+  EXPECT_EQ(slurp(dir.path() / "s/tradeoff.csv"), before);
+}
+
 TEST(CliOptimizeChance, BadChanceConstraintsAreOneLineErrors) {
   TempDir dir("opt-chance-bad");
   const auto refused = [&](const json& opt, const std::string& mention) {
@@ -188,6 +250,9 @@ TEST(CliOptimizeChance, BadChanceConstraintsAreOneLineErrors) {
   o = limit_state_optimization();
   o["chance"]["stratify"]["parameter"] = "z3";
   refused(o, "/chance/stratify/parameter: 'z3' is not a parameter of the sample set (closest: 'z1')");
+  o = limit_state_optimization();
+  o["chance"]["sweep"] = {0.05, 0.1};
+  refused(o, "/chance/sweep/1: the targets must decrease");
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "never"));
 }
 

@@ -20,6 +20,8 @@ pictures of lock-in grids and nested studies are study_pictures.py's).
 - optimization folder (history.csv): per start, the objective against evaluation with the best
   feasible value so far and infeasible evaluations marked, the largest constraint violation, and
   each design variable between its bounds (optimization_figure.py).
+- trade-curve folder (`chance.sweep`: tradeoff.csv): the objective against the certified failure
+  probability, and the peak of each load against its limit (tradeoff_figure.py).
 - flight folder (`spinfin fly`: trajectory.csv + summary.json): alpha, spin against p_crit and
   omega_n, cant and Mach over time, the outcomes in the caption (fly_figure.py).
 Rows whose status is not `ok` are always drawn (grey crosses / hatched cells) and counted in the
@@ -195,6 +197,10 @@ def main(argv):
     parser.add_argument("--color", help="column that colours the points, one series per value, or the heat map's value")
     parser.add_argument("--facet", help="column (or COL1,COL2) with one panel per value")
     args = parser.parse_args(argv)
+    if os.path.exists(os.path.join(args.folder, "tradeoff.csv")):  # a chance.sweep folder: its trade curve
+        import tradeoff_figure
+        tradeoff_figure.main([args.folder] + (["--out", args.out] if args.out else []))
+        return 0
     try:
         if args.out and os.path.splitext(args.out)[1].lower() not in IMAGE_FORMATS:
             raise FolderError(f"--out {args.out}: unknown image format (allowed: {', '.join(IMAGE_FORMATS)})")
