@@ -23,6 +23,12 @@ MetricBound parse_chance_constraint(const nlohmann::json& c, const std::string& 
 void parse_chance(const nlohmann::json& doc, OptimizationSpec& spec);
 void resolved_chance(const OptimizationSpec& spec, nlohmann::json& resolved);
 
+// A constraint with "over": "worst_case" -> its Term (worst_case_<output>) and bound, and the
+// top-level "worst_case" (the inner search) -> spec.worst_case (optimization_worst_case.cpp).
+MetricBound parse_worst_case_constraint(const nlohmann::json& c, const std::string& ptr, OptimizationSpec& spec);
+void parse_worst_case(const nlohmann::json& doc, OptimizationSpec& spec);
+void resolved_worst_case(const OptimizationSpec& spec, nlohmann::json& resolved);
+
 // The value of a design output on a candidate document (its vehicle's fins); throws
 // std::invalid_argument when the document has no vehicle description.
 double design_output_value(DesignOutput d, const nlohmann::json& candidate);

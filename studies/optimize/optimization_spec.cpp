@@ -19,7 +19,7 @@ namespace {
 
 const std::vector<std::string> kTopKeys = {"name", "description", "kind", "base", "variables", "cases", "samples",
                                            "objective", "constraints", "constraint_tolerance", "algorithm", "stop",
-                                           "multistart", "chance"};
+                                           "multistart", "chance", "worst_case"};
 
 // The first value at `path` in `doc` (the first element for [*]), or null when absent.
 const nlohmann::json* value_at(const nlohmann::json& doc, const ParameterPath& path) {
@@ -152,7 +152,7 @@ void parse_samples(const nlohmann::json& doc, OptimizationSpec& s) {
 
 void check_history_columns(const OptimizationSpec& s) {
   std::set<std::string> seen = {"start", "evaluation", "objective", "max_violation", "feasible", "status", "message"};
-  if (s.chance) seen.insert("stage");
+  if (s.chance || s.worst_case) seen.insert("stage");
   if (s.has_cases && !seen.insert(s.case_column()).second)
     throw SpecError("/cases/name", "column name '" + s.case_column() + "' is used by the history; give the cases another 'name'");
   for (std::size_t i = 0; i < s.settings.variables.size(); ++i)
@@ -184,6 +184,7 @@ nlohmann::json resolved_form(const OptimizationSpec& s, const nlohmann::json& do
   if (s.fresh_samples) r["samples"]["fresh_design"] = s.fresh_samples->resolved["design"];
   resolved_terms(s, doc, r);
   resolved_chance(s, r);
+  resolved_worst_case(s, r);
   resolved_settings(s.settings, r);
   return r;
 }
@@ -210,6 +211,7 @@ OptimizationSpec parse_optimization(const nlohmann::json& doc, const fs::path& b
   parse_samples(doc, s);
   parse_terms(doc, s);
   parse_chance(doc, s);
+  parse_worst_case(doc, s);
   parse_settings(doc, s);
   check_history_columns(s);
   s.resolved = resolved_form(s, doc);

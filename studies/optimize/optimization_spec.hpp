@@ -19,6 +19,7 @@
 
 #include "studies/optimize/chance_settings.hpp"
 #include "studies/optimize/settings.hpp"
+#include "studies/optimize/worst_case_settings.hpp"
 #include "studies/spec/spec.hpp"
 
 namespace spinfin::studies {
@@ -38,6 +39,7 @@ struct Term {
   bool low_is_bad = false;                   // the bad end of the output (where it is first used)
   std::string column;                        // e.g. max_peak_alpha_deg, q90_peak_alpha_deg, fin_area_m2
   std::optional<ChanceTerm> chance;          // a chance constraint's smoothed quantile (column chance_<output>)
+  bool worst_case = false;                   // over the tolerance box ("over": "worst_case"; column worst_case_<output>)
 };
 
 struct OptimizationSpec {
@@ -52,6 +54,7 @@ struct OptimizationSpec {
   std::optional<Study> fresh_samples;       // the same parameters, another design: the best design's check
   std::vector<Term> terms;                  // the metrics, in Problem::metric_names() order
   std::optional<ChanceSettings> chance;     // with chance constraints: the stages and the certificate
+  std::optional<WorstCaseSettings> worst_case;  // with worst-case constraints: the inner search
   OptimizerSettings settings;               // objective / constraints index `terms`
   nlohmann::json resolved;                  // canonical resolved form (optimization.json, hash)
   nlohmann::json source;                    // the file as read, and the folder its names are relative to

@@ -107,8 +107,12 @@ void parse_terms(const nlohmann::json& doc, OptimizationSpec& s) {
   for (std::size_t i = 0; i < cs.size(); ++i) {
     const std::string ptr = pointer_join("/constraints", i);
     const nlohmann::json& c = require_object(cs[i], ptr);
-    allow_only(c, ptr, {"output", "min", "max", "aggregate", "quantile", "scale", "probability_max", "confidence"});
+    allow_only(c, ptr, {"output", "min", "max", "aggregate", "quantile", "scale", "probability_max", "confidence", "over"});
     require_key(c, "output", ptr);
+    if (c.contains("over")) {
+      s.settings.constraints.push_back(parse_worst_case_constraint(c, ptr, s));
+      continue;
+    }
     if (c.contains("probability_max") || c.contains("confidence")) {
       s.settings.constraints.push_back(parse_chance_constraint(c, ptr, s));
       continue;
@@ -132,6 +136,10 @@ void resolved_terms(const OptimizationSpec& s, const nlohmann::json&, nlohmann::
   const auto term_json = [&](std::size_t k) {
     const Term& t = s.terms[k];
     nlohmann::json j = {{"output", t.output}, {"column", t.column}};
+    if (t.worst_case) {
+      j["over"] = "worst_case";
+      return j;
+    }
     if (t.chance) {
       j["probability_max"] = t.chance->probability_max;
       j["confidence"] = t.chance->confidence;

@@ -5,6 +5,7 @@
 #include "studies/optimize/optimization_folder.hpp"
 #include "studies/optimize/run_chance.hpp"
 #include "studies/optimize/run_tradeoff.hpp"
+#include "studies/optimize/run_worst_case.hpp"
 #include "studies/optimize/study_problem.hpp"
 #include "studies/output/output_lock.hpp"
 #include "studies/spec/hash.hpp"
@@ -58,6 +59,7 @@ class RunObserver final : public OptimizationObserver {
 OptimizeSummary run_optimization(const OptimizationSpec& spec, const OptimizeOptions& options, OptimizeProgress& progress) {
   if (spec.chance && !spec.chance->sweep.empty()) return run_tradeoff(spec, options, progress);
   if (spec.chance) return run_chance_optimization(spec, options, progress);
+  if (spec.worst_case) return run_worst_case_optimization(spec, options, progress);
   const auto t0 = Clock::now();
   const OutputLock lock = OutputLock::folder(options.out_dir);  // one writer per folder, until the end
   const StudyProblem problem(spec, options.threads, options.batches);

@@ -32,7 +32,8 @@ struct OptimizeSummary {
   bool feasible = false;          // a feasible design was found
   double best_objective = NAN;    // its objective (or the least infeasible one's)
   double seconds = 0.0;
-  std::optional<bool> certified;  // a chance-constrained run: whether its design was certified
+  std::optional<bool> certified;  // a chance-constrained (worst-case) run: whether its design was certified (passed the box)
+  std::string verdict;            // one phrase for the final line ("certified design", ...); "" : by `feasible`
   std::vector<std::string> answer;  // the design in words and units, the certificate (answer_text.hpp)
 };
 

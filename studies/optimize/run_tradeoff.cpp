@@ -113,6 +113,7 @@ OptimizeSummary run_tradeoff(const OptimizationSpec& spec, const OptimizeOptions
                            (options.out_dir / kTradeoffFile).string());
   // A curve is an answer when at least one of its points is certified.
   summary.certified = certified > 0;
+  summary.verdict = "trade curve (" + std::to_string(certified) + " of " + std::to_string(targets.size()) + " targets certified)";
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return summary;
 }

@@ -60,7 +60,7 @@ std::vector<std::string> StudyProblem::metric_names() const {
     if (worst_term_) names.push_back("worst_sample");
     if (lock_in_output_) names.push_back("lock_in_samples");
   }
-  if (stage_) {
+  if (stage_ && spec_.chance) {
     for (const Term& t : spec_.terms)
       if (t.chance) names.push_back("p_" + t.output);
     names.push_back("failed_samples");
@@ -141,7 +141,7 @@ Evaluation StudyProblem::aggregate_rows(const Samples& s) const {
     for (const Row& r : s.rows) count += r.values[*lock_in_output_] > 0.5 ? 1 : 0;
     e.metrics.push_back(count);
   }
-  if (stage_) {
+  if (stage_ && spec_.chance) {
     const std::vector<double>& w = stage_->draws.weights;
     std::vector<bool> any(s.rows.size(), false);
     for (const Term& t : spec_.terms) {

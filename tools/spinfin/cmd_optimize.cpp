@@ -58,8 +58,8 @@ void register_optimize(CLI::App& app) {
     if (!o->quiet) {
       std::fprintf(stderr, "%s/best.json: %s, objective %.9g; %llu evaluations", o->out_dir.c_str(),
                    !s.feasible ? "no feasible design (the least infeasible one)"
-                   : s.certified ? (*s.certified ? "certified design" : "design NOT certified")
-                                 : "best feasible design",
+                   : !s.verdict.empty() ? s.verdict.c_str()
+                                        : "best feasible design",
                    s.best_objective, static_cast<unsigned long long>(s.evaluations));
       if (s.replayed) std::fprintf(stderr, " (%llu replayed from the earlier run)", static_cast<unsigned long long>(s.replayed));
       std::fprintf(stderr, " in %.1f s\n", s.seconds);
