@@ -163,6 +163,28 @@ TEST(CliMpi, OptimizeSpreadsEachCandidatesSamplesAndDecidesAsOneProcessDoes) {
   EXPECT_GT(lines_in(dir.path() / "mpi/history.csv"), 20u);  // COBYLA stops after 32 evaluations
 }
 
+// A chance-constrained run under MPI: each stage's candidate batches and each certificate's fresh
+// set go out to the workers; the files are those of one process.
+TEST(CliMpi, ChanceConstrainedRunIsTheSingleProcessRun) {
+  enable_test_evaluators();
+  TempDir dir("mpi-chance");
+  write_text(dir.path() / "o.json", R"({"name": "limit-state-mpi", "kind": "limit_state", "base": {"capacity": 3, "a1": 1, "a2": 0.3},
+    "variables": [{"path": "capacity", "min": 0, "max": 6, "initial": 3}],
+    "samples": {"parameters": [{"path": "z1", "distribution": {"type": "normal", "mean": 0, "std": 1}},
+                               {"path": "z2", "distribution": {"type": "normal", "mean": 0, "std": 1}}],
+                "design": {"type": "monte_carlo", "samples": 256, "seed": 3}},
+    "objective": {"minimize": "cost"},
+    "constraints": [{"output": "failure", "probability_max": 0.05}],
+    "chance": {"stages": [64, 256], "target_fraction": 0.5,
+               "stratify": {"parameter": "z1", "tail_from": 0.8, "tail_fraction": 0.5}},
+    "algorithm": "LN_COBYLA", "stop": {"max_evaluations": 30, "x_tolerance": 1e-6}})");
+  ASSERT_EQ(run_cli("optimize " + (dir / "o.json") + " --quiet --out " + (dir / "single")).exit_code, 0);
+  const auto r = mpirun(3, "optimize " + (dir / "o.json") + " --quiet --threads 1 --out " + (dir / "mpi"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* file : {"history.csv", "best.json", "optimization.json", "certificate-samples.csv"})
+    EXPECT_EQ(slurp(dir.path() / "mpi" / file), slurp(dir.path() / "single" / file)) << file;
+}
+
 }  // namespace
 }  // namespace spinfin::test
 

@@ -57,8 +57,10 @@ def main(argv=None):
     for r in rows:
         target, area, bound = number(r["target"]), number(r[objective]), number(r["upper_bound"])
         certified = r["certified"] == "true"
-        if area is None or bound is None:
-            missing.append(f"{100 * target:g} %: {r['note'] or 'no design'}")
+        if bound is None:  # no certificate: the least infeasible design, at its target
+            missing.append(f"{100 * target:g} %")
+            if area is not None:
+                ax.plot([target], [area], marker="s", color="tab:red", markerfacecolor="none", linestyle="none")
             continue
         fresh = number(r["failures"]) / number(r["fresh_samples"])
         colour = "tab:blue" if certified else "tab:red"
@@ -74,6 +76,9 @@ def main(argv=None):
     ax.plot([], [], marker="o", color="tab:blue", linestyle="none", label="certified upper bound (95 %)")
     ax.plot([], [], marker="o", color="tab:red", markerfacecolor="none", linestyle="none", label="bound, not certified")
     ax.plot([], [], marker="^", color="grey", markerfacecolor="none", linestyle="none", label="fresh failure rate")
+    if missing:
+        ax.plot([], [], marker="s", color="tab:red", markerfacecolor="none", linestyle="none",
+                label="no design: least infeasible, at its target")
     ax.legend(fontsize=8)
     ax.grid(True, which="both", alpha=0.3)
     for k, (output, limit) in enumerate(limits.items()):
@@ -87,7 +92,7 @@ def main(argv=None):
         bx.set_ylabel(output)
         bx.legend(fontsize=8)
         bx.grid(True, which="both", alpha=0.3)
-    caption = "no design: " + "; ".join(missing) if missing else ""
+    caption = "no design meets the constraints at " + ", ".join(missing) + " (see tradeoff.csv, note)" if missing else ""
     fig.suptitle("area-risk trade curve" + (f"\n{caption}" if caption else ""), fontsize=9)
     fig.tight_layout()
     out = args.out or os.path.join(args.dir, "tradeoff.png")
