@@ -46,10 +46,12 @@ json grid_of(json opt) {
   return opt;
 }
 
-void run_optimization(const TempDir& dir, const json& opt, const std::string& name, const std::string& threads) {
+// `exit_code`: 0 with a feasible design, 1 without one (the answer is then no answer).
+void run_optimization(const TempDir& dir, const json& opt, const std::string& name, const std::string& threads,
+                      int exit_code = 0) {
   write_text(dir.path() / (name + ".json"), opt.dump());
   const CliResult r = run_cli("optimize " + (dir / (name + ".json")) + " --quiet --threads " + threads + " --out " + (dir / name));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.exit_code, exit_code) << r.err;
 }
 
 // history.csv as rows of column -> cell; the message (last column, possibly quoted) is left out.
@@ -122,9 +124,11 @@ TEST(CliOptimizeFinSizing, SameBytesOnOneAndTwoThreads) {
   opt["samples"]["design"]["samples"] = 4;
   opt["stop"]["max_evaluations"] = 6;
   opt["samples"].erase("fresh_design");
-  run_optimization(dir, opt, "t1", "1");
-  run_optimization(dir, opt, "t2", "2");
-  for (const char* f : {"history.csv", "best.json", "best-vehicle.json"})
+  // Six evaluations over four draws find no feasible design: exit 1, the same files either way.
+  run_optimization(dir, opt, "t1", "1", 1);
+  run_optimization(dir, opt, "t2", "2", 1);
+  EXPECT_FALSE(json::parse(slurp(dir.path() / "t1/best.json"))["feasible"].get<bool>());
+  for (const char* f : {"history.csv", "best.json", "optimization.json"})
     EXPECT_EQ(slurp(dir.path() / "t1" / f), slurp(dir.path() / "t2" / f)) << f;
   EXPECT_EQ(read_history(dir.path() / "t1/history.csv").size(), 6u);
 }

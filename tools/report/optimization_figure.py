@@ -22,13 +22,15 @@ def start_colour(k):
 
 
 def series(opt):
-    """(label, row indices) of each start (and case), in the history's order."""
+    """(label, row indices) of each start (and case, and stage), in the history's order."""
     keys = {}
+    stages = getattr(opt, "stages", None)
     for i in range(opt.table.rows):
-        key = (opt.cases[i], opt.starts[i])
+        key = (opt.cases[i], stages[i] if stages else None, opt.starts[i])
         keys.setdefault(key, []).append(i)
-    many_cases = len({c for c, _ in keys}) > 1
-    return [((f"{c}, " if many_cases else "") + f"start {int(s)}", rows) for (c, s), rows in keys.items()]
+    many_cases = len({c for c, _, _ in keys}) > 1
+    return [((f"{c}, " if many_cases else "") + (f"stage {int(g)}, " if g is not None else "") + f"start {int(s)}", rows)
+            for (c, g, s), rows in keys.items()]
 
 
 def optimization_figure(plt, opt, notes):

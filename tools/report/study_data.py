@@ -287,6 +287,8 @@ class Optimization:
         self.objective_column = objective.get("column", "")
         self.minimize = str(objective.get("sense", spec.get("sense", spec.get("goal", "minimize")))).lower().startswith("min")
         self.starts = self.table.num.get("start", [0.0] * rows)
+        # a chance-constrained (stage) or worst-case (round) run: one series per stage and start
+        self.stages = self.table.num.get("stage") if "stage" in self.table.num else None
         case_column = (spec.get("cases") or {}).get("name")
         self.cases = self.table.raw.get(case_column, [""] * rows) if case_column else [""] * rows
         self.violation = self.table.num.get("max_violation")
@@ -295,7 +297,7 @@ class Optimization:
         if declared:
             self.variables = [v["name"] for v in declared]
         else:  # a history without its optimization.json: every other numeric column
-            fixed = {"evaluation", "objective", "feasible", "status", "message", "start", "max_violation", case_column}
+            fixed = {"evaluation", "objective", "feasible", "status", "message", "start", "stage", "max_violation", case_column}
             self.variables = [h for h in self.table.header if h not in fixed and h in self.table.num]
 
 
