@@ -121,6 +121,39 @@ TEST(CliOptimizeChance, WithoutACertificateItSaysSoAndExitsOne) {
   EXPECT_EQ(best["certificate"]["fresh_samples"], 400);
 }
 
+// A failed certificate starts a new round: a stage on twice the draws at half the level,
+// warm-started, and the next attempt on the next fresh set, twice as large.
+TEST(CliOptimizeChance, AFailedCertificateEnlargesTheSetAndTriesAgain) {
+  TempDir dir("opt-chance-rounds");
+  json opt = limit_state_optimization();
+  opt["chance"]["target_fraction"] = 1;  // the first design sits at the target: its certificate fails
+  opt["chance"]["certificate"] = {{"samples", 400}, {"max_attempts", 3}};
+  const CliResult r = optimize(dir, opt, "r", "--threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json best = json::parse(slurp(dir.path() / "r/best.json"));
+  const json& attempts = best["certificate"]["attempts"];
+  ASSERT_GE(attempts.size(), 2u) << attempts.dump(1);
+  EXPECT_FALSE(attempts[0]["certified"].get<bool>());
+  EXPECT_GT(attempts[0]["upper_bound"].get<double>(), 0.05);
+  EXPECT_EQ(attempts[0]["fresh_samples"], 400);
+  EXPECT_EQ(attempts[1]["fresh_samples"], 800);
+  EXPECT_EQ(attempts[1]["seed"].get<int>(), attempts[0]["seed"].get<int>() + 1);
+  const json& stages = best["stages"];
+  ASSERT_EQ(stages.size(), 4u + attempts.size() - 1);
+  EXPECT_EQ(stages[4]["round"], 1);
+  EXPECT_EQ(stages[4]["samples"], 8192);
+  EXPECT_EQ(stages[4]["levels"]["chance_failure"].get<double>(), 0.025);
+  // The first design: the 5 % quantile of the load, s Phi^-1(0.95) = 1.7173 (3 plain standard
+  // errors of 4096 draws at 5 %: 3 x 0.0345), which fails about 5 % of the fresh draws; the certified
+  // one of round 1 sits near the 2.5 % quantile and truly fails less than the target.
+  EXPECT_NEAR(stages[3]["best_variables"]["capacity"].get<double>(), kSigma * studies::normal_quantile(0.95), 3 * 0.0345);
+  const double capacity = best["best"]["variables"]["capacity"].get<double>();
+  EXPECT_EQ(capacity, stages.back()["best_variables"]["capacity"].get<double>());
+  EXPECT_LE(studies::normal_cdf(-capacity / kSigma), 0.05);
+  EXPECT_TRUE(best["certified"].get<bool>());
+  EXPECT_EQ(best["certificate"]["fresh_flights"].get<int>(), 1200);
+}
+
 TEST(CliOptimizeChance, AnInfeasibleOptimizationExitsOne) {
   TempDir dir("opt-chance-infeasible");
   json opt = limit_state_optimization();
