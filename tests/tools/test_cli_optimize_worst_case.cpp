@@ -88,6 +88,12 @@ TEST(CliOptimizeWorstCase, SameBytesOnOneAndTwoThreadsAndBadFilesRefused) {
   ASSERT_EQ(optimize(dir, opt, "t2", "--quiet --threads 2").exit_code, 0);
   for (const char* f : {"history.csv", "best.json", "optimization.json"})
     EXPECT_EQ(slurp(dir.path() / "t1" / f), slurp(dir.path() / "t2" / f)) << f;
+  // --resume of the complete folder replays every round from its history (the rounds' stage
+  // keys), searches the box again and writes the same bytes.
+  const std::string history = slurp(dir.path() / "t1/history.csv"), best = slurp(dir.path() / "t1/best.json");
+  ASSERT_EQ(run_cli("optimize " + (dir / "t1.json") + " --quiet --resume --out " + (dir / "t1")).exit_code, 0);
+  EXPECT_EQ(slurp(dir.path() / "t1/history.csv"), history);
+  EXPECT_EQ(slurp(dir.path() / "t1/best.json"), best);
   json bad = opt;
   bad["samples"]["parameters"][1]["distribution"] = {{"type", "normal"}, {"mean", 0}, {"std", 1}};
   write_text(dir.path() / "bad.json", bad.dump());
