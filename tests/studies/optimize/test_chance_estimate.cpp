@@ -64,9 +64,10 @@ TEST(ChanceDraws, StratifiedDrawsFillTheirStrataWithWeightsSummingToOne) {
 
 // P(z1 > 3) = Phi(-3) = 1.3498980e-3 (Abramowitz & Stegun 1964, table 26.1). Every failure lies
 // in the tail stratum [0.9, 1) of z1 (3 > Phi^-1(0.9) = 1.2816), so the stratified estimator's
-// variance is (1 - a)^2 p_t (1 - p_t) / n_t with p_t = Phi(-3) / (1 - a) (Cochran 1977, eq. 5.6),
-// against Phi(-3)(1 - Phi(-3)) / n for plain Monte Carlo: 5.07 times smaller at a = 0.9, half the
-// draws in the tail.
+// variance is (1 - a)^2 p_t (1 - p_t) / n_t with p_t = Phi(-3) / (1 - a) (the variance of a
+// stratified mean without the finite-population factor, Cochran 1977, Sampling Techniques,
+// ch. 5), against Phi(-3)(1 - Phi(-3)) / n for plain Monte Carlo: 5.07 times smaller at a = 0.9,
+// half the draws in the tail.
 TEST(ChanceDraws, StratificationEstimatesAKnownTailProbabilityWithTheVarianceOfItsFormula) {
   constexpr double kP = 1.3498980316e-3;
   constexpr std::uint64_t kN = 1000, kReplications = 400;
