@@ -28,7 +28,8 @@ void register_optimize(CLI::App& app) {
   auto o = std::make_shared<OptimizeCliOptions>();
   CLI::App* cmd = app.add_subcommand(
       "optimize", "optimize a design with NLopt (JSON, see docs/optimize.md) into DIR/history.csv, best.json, "
-                  "best-vehicle.json, optimization.json");
+                  "best-vehicle.json, optimization.json; exit 1 when no design is feasible, or a chance-constrained "
+                  "design is not certified, or a worst-case design does not pass the box");
   cmd->add_option("OPT", o->file, "optimization file (JSON)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out_dir, "output folder (created; must be empty or hold this optimization with --resume)")
       ->required();
@@ -57,11 +58,16 @@ void register_optimize(CLI::App& app) {
     const studies::OptimizeSummary s = studies::run_optimization(spec, run, *progress);
     if (!o->quiet) {
       std::fprintf(stderr, "%s/best.json: %s, objective %.9g; %llu evaluations", o->out_dir.c_str(),
-                   s.feasible ? "best feasible design" : "no feasible design (the least infeasible one)",
+                   !s.feasible ? "no feasible design (the least infeasible one)"
+                   : !s.verdict.empty() ? s.verdict.c_str()
+                                        : "best feasible design",
                    s.best_objective, static_cast<unsigned long long>(s.evaluations));
       if (s.replayed) std::fprintf(stderr, " (%llu replayed from the earlier run)", static_cast<unsigned long long>(s.replayed));
       std::fprintf(stderr, " in %.1f s\n", s.seconds);
+      for (const std::string& line : s.answer) std::fprintf(stderr, "%s\n", line.c_str());
     }
+    // No feasible design, or a chance-constrained design without its certificate: not an answer.
+    if (!s.feasible || (s.certified && !*s.certified)) throw CLI::RuntimeError(1);
   });
 }
 
