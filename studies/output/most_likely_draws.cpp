@@ -32,6 +32,8 @@ nlohmann::json cell_json(std::string_view cell) {
 }
 
 struct Best {
+  std::optional<std::size_t> status_column;  // the outcome's own validity (X_status), where the kind has it
+  std::string status;                         // its cell in the chosen row
   std::optional<std::uint64_t> sample;
   double distance_sq = std::numeric_limits<double>::infinity();
   std::vector<nlohmann::json> values;
@@ -56,6 +58,9 @@ nlohmann::ordered_json most_likely_draws(const Study& study, const fs::path& dir
   if (!in || !std::getline(in, line) || line + "\n" != csv_header(study.columns()))
     throw OutputDirError(csv.string() + ": missing or not this study's results (header differs)");
   std::vector<Best> best(outputs.size());
+  for (std::size_t k = 0; k < outputs.size(); ++k)
+    for (std::size_t s = 0; s < outputs.size(); ++s)
+      if (outputs[s].status && outputs[s].name == outputs[k].name + "_status") best[k].status_column = first_output + s;
   std::uint64_t rows = 0;
   std::vector<nlohmann::json> values(params);
   std::vector<double> sigma(params);
@@ -78,8 +83,10 @@ nlohmann::ordered_json most_likely_draws(const Study& study, const fs::path& dir
         }
         located = true;
       }
-      if (inside && distance_sq < best[k].distance_sq)
+      if (inside && distance_sq < best[k].distance_sq) {
         best[k].sample = index, best[k].distance_sq = distance_sq, best[k].values = values, best[k].sigma = sigma;
+        if (best[k].status_column) best[k].status = csv_field(line, *best[k].status_column);
+      }
     }
   }
   if (rows != study.design.samples * (study.design.type == DesignType::sobol ? params + 2 : 1))
@@ -92,6 +99,8 @@ nlohmann::ordered_json most_likely_draws(const Study& study, const fs::path& dir
     e["sample"] = b.sample ? nlohmann::ordered_json(*b.sample) : nlohmann::ordered_json();
     e["distance_sigma"] = b.sample ? nlohmann::ordered_json(std::sqrt(b.distance_sq)) : nlohmann::ordered_json();
     e["rows_with_outcome"] = b.count;
+    // Whether this draw's outcome was decided in valid flow (docs/resonance-metrics.md).
+    if (b.sample && b.status_column) e[outputs[k].name + "_status"] = b.status;
     e["rows"] = rows;
     nlohmann::ordered_json p = nlohmann::ordered_json::object();
     for (std::size_t i = 0; b.sample && i < params; ++i)
@@ -122,7 +131,12 @@ std::vector<std::string> most_likely_draw_lines(const nlohmann::ordered_json& dr
               " (" + (p["sigma"].get<double>() >= 0 ? "+" : "") + short_number(p["sigma"].get<double>()) + " sigma)";
       first = false;
     }
-    lines.push_back(line + "); " + std::to_string(e["rows_with_outcome"].get<std::uint64_t>()) + " of " +
+    line += ")";
+    if (e.contains(outcome + "_status")) {
+      const std::string status = e[outcome + "_status"].get<std::string>();
+      line += status == "ok" ? ", decided in valid flow" : ", decided under " + status;
+    }
+    lines.push_back(line + "; " + std::to_string(e["rows_with_outcome"].get<std::uint64_t>()) + " of " +
                     std::to_string(e["rows"].get<std::uint64_t>()) + " rows; re-fly: " + e["command"].get<std::string>());
   }
   return lines;

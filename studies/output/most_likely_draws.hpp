@@ -5,7 +5,8 @@
 // space (each parameter through Distribution::standard_normal; the "design point" of reliability
 // analysis, Hasofer & Lind 1974): the tolerance combination to guard against first.
 //
-//   {"lock_in": {"sample": 523, "distance_sigma": 1.84, "rows_with_outcome": 138, "rows": 1000,
+//   {"lock_in": {"sample": 523, "distance_sigma": 1.84, "rows_with_outcome": 138, "lock_in_status": "ok",
+//                "rows": 1000,
 //                "parameters": {"cg_offset_y_m": {"value": 0.0041, "sigma": 1.56}, ...},
 //                "command": "spinfin sample DIR --index 523 --out DIR/sample-523"}, ...}
 //

@@ -56,6 +56,7 @@ void write_sensitivity_csv(const Study& study, const fs::path& dir) {
   file.write(csv_header(sensitivity_columns()));
   std::string text;
   for (std::size_t k = 0; k < outputs.size(); ++k) {
+    if (outputs[k].status) continue;  // a validity status (lock_in_status, ...) has no variance to split
     std::vector<SobolBlock> blocks;
     for (std::uint64_t j = 0; j < study.design.samples; ++j) {
       const double* f = &values[k][j * rows_per_block];
