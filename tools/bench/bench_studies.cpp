@@ -29,14 +29,12 @@ st::Study trivial_study(std::int64_t samples) {
                           {"parameters", {{{"path", "x"}, {"range", {{"from", 0}, {"to", samples - 1}, {"step", 1}}}}}}});
 }
 
-// Whole `run_study` into a real output folder (results.csv on disk), per evaluation.
-void BM_StudyOverhead(benchmark::State& state) {
-  const std::int64_t n = state.range(0);
-  const st::Study study = trivial_study(n);
+// Whole `run_study` of `rows` rows into a real output folder (results.csv on disk), timed per row.
+void time_run_study(benchmark::State& state, const st::Study& study, int threads, std::int64_t rows) {
   const auto dir = std::filesystem::temp_directory_path() / ("spinfin-bench-" + std::to_string(::getpid()));
   st::NullProgress quiet;
   st::RunOptions o;
-  o.threads = static_cast<int>(state.range(1));
+  o.threads = threads;
   o.out_dir = dir;
   for (auto _ : state) {
     state.PauseTiming();
@@ -45,7 +43,12 @@ void BM_StudyOverhead(benchmark::State& state) {
     benchmark::DoNotOptimize(st::run_study(study, o, quiet));
   }
   std::filesystem::remove_all(dir);
-  state.SetItemsProcessed(state.iterations() * n);  // overhead per evaluation = 1 / items_per_second
+  state.SetItemsProcessed(state.iterations() * rows);  // time per row = 1 / items_per_second
+}
+
+// The engine's own overhead per evaluation (the trivial evaluator).
+void BM_StudyOverhead(benchmark::State& state) {
+  time_run_study(state, trivial_study(state.range(0)), static_cast<int>(state.range(1)), state.range(0));
 }
 BENCHMARK(BM_StudyOverhead)->Args({100000, 1})->Args({100000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -62,19 +65,7 @@ void BM_StudyOverheadRandomDesign(benchmark::State& state) {
   const st::Study study = st::parse_study({{"kind", "ishigami"}, {"parameters", params},
                                            {"design", {{"type", sobol ? "sobol" : "monte_carlo"},
                                                        {"samples", sobol ? 20000 : 140000}, {"seed", 1}}}});
-  const auto dir = std::filesystem::temp_directory_path() / ("spinfin-bench-design-" + std::to_string(::getpid()));
-  st::NullProgress quiet;
-  st::RunOptions o;
-  o.threads = 1;
-  o.out_dir = dir;
-  for (auto _ : state) {
-    state.PauseTiming();
-    std::filesystem::remove_all(dir);
-    state.ResumeTiming();
-    benchmark::DoNotOptimize(st::run_study(study, o, quiet));
-  }
-  std::filesystem::remove_all(dir);
-  state.SetItemsProcessed(state.iterations() * 140000);
+  time_run_study(state, study, 1, 140000);
 }
 BENCHMARK(BM_StudyOverheadRandomDesign)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
