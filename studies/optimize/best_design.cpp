@@ -4,6 +4,7 @@
 
 #include "spinfin/version.hpp"
 #include "studies/aggregate/aggregate.hpp"
+#include "studies/aggregate/likely_draw.hpp"
 #include "studies/aggregate/outcome_trust.hpp"
 #include "studies/design/design.hpp"
 #include "studies/optimize/optimization_parts.hpp"
@@ -24,6 +25,12 @@ Json variables_json(const OptimizerSettings& s, const std::vector<double>& x) {
   Json j = Json::object();
   for (std::size_t i = 0; i < x.size(); ++i) j[s.variables[i].name] = x[i];
   return j;
+}
+
+std::optional<std::size_t> output_index(const std::vector<OutputColumn>& outputs, const std::string& name) {
+  for (std::size_t k = 0; k < outputs.size(); ++k)
+    if (outputs[k].name == name) return k;
+  return std::nullopt;
 }
 
 // How many of `rows` locked in, when the kind has a lock_in output: {any, samples, of,
@@ -57,6 +64,11 @@ void add_samples(const OptimizationSpec& spec, const StudyProblem& problem, cons
   const auto names = problem.metric_names();
   j["samples"] = s.rows.size();
   if (auto l = lock_in_json(spec, s.rows)) j["lock_in"] = *l;
+  if (const auto k = output_index(outputs, "lock_in")) {  // the tolerance combination to guard against first
+    std::vector<bool> locked;
+    for (const Row& row : s.rows) locked.push_back(row.values[*k] > 0.5);
+    j["most_likely_lock_in"] = most_likely_draw_json(spec.samples->parameters, s.values, locked);
+  }
   for (std::size_t m = 0; m < names.size(); ++m) {
     if (names[m] != "worst_sample" || !std::isfinite(r.result.metrics[m])) continue;
     const auto i = static_cast<std::size_t>(r.result.metrics[m]);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "studies/aggregate/likely_draw.hpp"
 #include "studies/optimize/chance_draws.hpp"
 #include "studies/optimize/clopper_pearson.hpp"
 #include "studies/output/csv.hpp"
@@ -12,8 +13,10 @@ namespace spinfin::studies {
 using Json = nlohmann::ordered_json;
 
 Json CertificateAttempt::json() const {
-  return Json{{"attempt", attempt}, {"seed", seed}, {"fresh_samples", samples}, {"failures", failures},
-              {"failures_by_constraint", failures_by_constraint}, {"upper_bound", upper_bound}, {"certified", certified}};
+  Json j{{"attempt", attempt}, {"seed", seed}, {"fresh_samples", samples}, {"failures", failures},
+         {"failures_by_constraint", failures_by_constraint}, {"upper_bound", upper_bound}, {"certified", certified}};
+  if (!most_likely_lock_in.is_null()) j["most_likely_lock_in"] = most_likely_lock_in;
+  return j;
 }
 
 std::uint64_t certificate_samples(const ChanceSettings& c, std::uint64_t attempt, double planned, std::uint64_t remaining) {
@@ -64,6 +67,12 @@ CertificateAttempt certify(const OptimizationSpec& spec, const std::vector<doubl
   }
   a.upper_bound = clopper_pearson_upper(a.failures, samples, c.attempt_confidence());
   a.certified = a.upper_bound <= c.target;
+  for (std::size_t k = 0; k < outputs.size(); ++k)
+    if (outputs[k].name == "lock_in") {  // the most likely fresh draw that locks in: the tolerance to guard first
+      std::vector<bool> locked;
+      for (const Row& r : rows) locked.push_back(r.values[k] > 0.5);
+      a.most_likely_lock_in = most_likely_draw_json(set.parameters, draws.values, locked);
+    }
   if (worst) {
     Json w = {{"index", *worst}, {"parameters", Json::object()}, {"outputs", Json::object()}};
     for (std::size_t p = 0; p < set.parameters.size(); ++p) w["parameters"][set.parameters[p].column] = Json::parse(draws.values[*worst][p].dump());

@@ -28,6 +28,9 @@ struct CertificateAttempt {
   std::vector<double> output_max; // per evaluator output, the largest value over the fresh rows (NaN: none)
   std::string csv;                // the fresh rows (a study of the fresh set on the design writes these)
   nlohmann::ordered_json worst;   // the draw with the lowest margin of the first chance constraint
+  // The fresh draw that locks in nearest the nominal in standard-normal space (likely_draw.hpp),
+  // null when none locks in or the kind has no lock_in.
+  nlohmann::json most_likely_lock_in;
   nlohmann::ordered_json json() const;  // without the rows
 };
 

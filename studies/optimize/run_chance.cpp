@@ -158,6 +158,7 @@ OptimizeSummary run_chance_optimization(const OptimizationSpec& spec, const Opti
     for (const Term& t : spec.terms)
       if (t.chance && !t.chance->boolean) certificate["fresh_max"][t.output] = a.output_max[t.chance->indicator];
     certificate["worst_fresh_sample"] = a.worst;
+    certificate["most_likely_lock_in"] = a.most_likely_lock_in;  // null when no fresh draw locks in
     certificate["rows"] = kCertificateSamplesFile;
     certificate["attempts"] = Json::array();
     for (const auto& at : attempts) certificate["attempts"].push_back(at.json());

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "engine/core/atomic_file.hpp"
+#include "studies/aggregate/likely_draw.hpp"
 #include "studies/output/csv.hpp"
 #include "studies/output/output_dir.hpp"
 #include "studies/output/output_error.hpp"
@@ -75,12 +76,9 @@ nlohmann::ordered_json most_likely_draws(const Study& study, const fs::path& dir
       if (!outputs[k].boolean || csv_field(line, first_output + k) != "true") continue;
       ++best[k].count;
       if (!located) {  // the row's place in standard-normal space, once
-        for (std::size_t p = 0; p < params; ++p) {
-          values[p] = cell_json(csv_field(line, 1 + p));
-          sigma[p] = study.parameters[p].distribution->standard_normal(values[p]);
-          inside = inside && std::isfinite(sigma[p]);
-          distance_sq += sigma[p] * sigma[p];
-        }
+        for (std::size_t p = 0; p < params; ++p) values[p] = cell_json(csv_field(line, 1 + p));
+        distance_sq = standard_normal_distance_sq(study.parameters, values, sigma);
+        inside = std::isfinite(distance_sq);
         located = true;
       }
       if (inside && distance_sq < best[k].distance_sq) {

@@ -106,6 +106,7 @@ TEST(CliOptimizeFinSizing, BeatsADenseGridWithFiveTimesFewerEvaluationsAndHoldsO
   EXPECT_EQ(row.at("lock_in_samples"), "0");
   EXPECT_LE(std::stod(row.at("max_max_fin_normal_force_N")), 200.0);
   EXPECT_EQ(best["best"]["lock_in"]["samples"], 0);
+  EXPECT_TRUE(best["best"]["most_likely_lock_in"].is_null()) << "no sample of the best design locks in";
 
   // The fresh draws (seed 1014, not the optimized set's 14): no more lock-in than the optimized
   // set's 95% Wilson interval allows (0 of 16: at most 19.4%, i.e. 3 of 16).

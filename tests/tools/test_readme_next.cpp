@@ -94,6 +94,7 @@ TEST(ReadmeNext, EveryCommandRunsAndStatesItsAnswer) {
     } else if (args.rfind("optimize", 0) == 0) {
       const json best = json::parse(slurp(fs::path(out) / "best.json"));
       EXPECT_TRUE(best["certificate"]["certified"].get<bool>()) << r.err;
+      EXPECT_TRUE(best["certificate"].contains("most_likely_lock_in"));  // null when no fresh draw locks in
       EXPECT_THAT(r.err, HasSubstr("certified"));
       EXPECT_TRUE(fs::exists(fs::path(out) / "best-vehicle.json"));
       ++answered;
