@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "tests/support/plot_folder.hpp"
 #include "tests/support/png.hpp"
 #include "tests/support/run_cli.hpp"
@@ -28,6 +30,9 @@ namespace fs = std::filesystem;
 
 const char* const kLockedIn = "#a50026";    // RdYlBu_r at 1: every row of the cell locked in
 const char* const kNotLockedIn = "#313695";  // RdYlBu_r at 0: none
+// One yes/no row per cell: two categorical colours, not a 0-1 scale (issue 29).
+const char* const kYes = "#d73027";
+const char* const kNo = "#4575b4";
 const char* const kC0 = "#1f77b4";
 const char* const kC1 = "#ff7f0e";
 const char* const kC2 = "#2ca02c";
@@ -68,8 +73,9 @@ TEST_F(PlotFolder, LockInGridDefaultsToHeatMapsOfTheLockInFraction) {
                       dir() + "/plot-lock_in_margin.png"},
               {"case: lock-in-grid", "48 rows", "1 not ok: 1 outside_table"});
   const PngImage png = read_png(dir_ / "plot.png");
-  EXPECT_GT(pixels_of_colour(png, kLockedIn, 6), 2 * kCellPixels) << "locked-in cells";
-  EXPECT_GT(pixels_of_colour(png, kNotLockedIn, 6), 2 * kCellPixels) << "cells without lock-in";
+  EXPECT_GT(pixels_of_colour(png, kYes, 6), 2 * kCellPixels) << "locked-in cells";
+  EXPECT_GT(pixels_of_colour(png, kNo, 6), 2 * kCellPixels) << "cells without lock-in";
+  EXPECT_EQ(pixels_of_colour(png, "#fffebe", 6), 0u) << "no in-between colour where each cell holds one row";
 
   // One facet only: the cells take the fraction over the other two values of the CG offset, the
   // fractions 0, 1/2 and 1 each a flat colour of their own (at trim 1.5, n = 3, cant 4 the margin
@@ -81,6 +87,43 @@ TEST_F(PlotFolder, LockInGridDefaultsToHeatMapsOfTheLockInFraction) {
   EXPECT_GT(pixels_of_colour(facet, kLockedIn, 6), kCellPixels);
   // Wrong code that still drew the last row per cell would show no cell at 1/2 (#fffebe).
   EXPECT_GT(pixels_of_colour(facet, "#fffebe", 6), kCellPixels) << "a cell half locked in";
+}
+
+// Discrete parameters are categorical axes with one tick per value flown (a study over 3, 4 and 6
+// fins drew ticks at 3.5, 4.5, ... as if 5 and 7 had been flown), and the signed lock-in margin is
+// drawn on a diverging norm centred on 0, where its sign (the answer) changes: read off the figure
+// objects (tools/report/figure_facts.py), not the pixels.
+TEST_F(PlotFolder, DiscreteParametersAreCategoricalAxesAndMarginsCentredOnZero) {
+  write_study(R"({"name": "fin-grid", "kind": "trajectory", "design": {"type": "grid"},
+    "parameters": [{"path": "vehicle.fin_count", "values": [3, 4, 6]},
+                   {"path": "initial.cant_deg", "values": [1, 2, 4, 8]}],
+    "outputs": ["lock_in", "lock_in_margin"]})");
+  std::string csv = "sample,fin_count,cant_deg,lock_in,lock_in_margin,status,message\n";
+  int k = 0;
+  for (int n : {3, 4, 6})
+    for (double cant : {1.0, 2.0, 4.0, 8.0}) {
+      const double margin = 0.3 * cant - 0.2 * n;
+      csv += std::to_string(k++) + "," + std::to_string(n) + "," + g(cant) + "," + (margin < 0 ? "true" : "false") + "," +
+             g(margin) + ",ok,\n";
+    }
+  write("results.csv", csv);
+  const CliResult r = run_command("/usr/bin/python3 " + source_path("tools/report/figure_facts.py") + " " + dir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto facts = nlohmann::json::parse(r.out);
+  ASSERT_GE(facts.size(), 2u) << r.out;
+  const auto& lock_in = facts[0]["panels"][0];
+  EXPECT_EQ(lock_in["xticks"], nlohmann::json::array({"1", "2", "4", "8"})) << r.out;
+  EXPECT_EQ(lock_in["yticks"], nlohmann::json::array({"3", "4", "6"})) << r.out;
+  EXPECT_EQ(lock_in["norm"], "BoundaryNorm") << "a yes/no outcome: two categorical colours";
+  bool margin_seen = false;
+  for (const auto& f : facts)
+    if (f["name"] == "lock_in_margin") {
+      margin_seen = true;
+      EXPECT_EQ(f["panels"][0]["norm"], "TwoSlopeNorm") << r.out;
+      EXPECT_EQ(f["panels"][0]["vcenter"], 0.0);
+      EXPECT_EQ(f["panels"][0]["yticks"], nlohmann::json::array({"3", "4", "6"}));
+    }
+  EXPECT_TRUE(margin_seen) << r.out;
 }
 
 // A heat map hatches a cell only where the outcome it shows was decided outside the model
@@ -109,10 +152,11 @@ TEST_F(PlotFolder, HeatMapHatchesOnlyOutcomesDecidedOutsideTheModel) {
   };
   const std::size_t trusted = pixels_of_colour(folder(false), "#4d4d4d", 8);
   const std::size_t one = pixels_of_colour(folder(true), "#4d4d4d", 8);
-  // Antialiased text has a few hundred pixels near that grey (468 measured); one hatched cell
-  // adds about 2600, all twelve (hatching by the rows' status) about 54000.
+  // Antialiased text has a few hundred pixels near that grey (378 measured); one hatched cell
+  // (the cells are categorical, one equal cell per value) adds about 4200, all twelve (hatching
+  // by the rows' status) about 50000.
   EXPECT_GT(one, trusted + 500) << "the one cell decided outside the model is hatched";
-  EXPECT_LT(one, trusted + 4000) << "only that cell";
+  EXPECT_LT(one, trusted + 8000) << "only that cell";
   EXPECT_NE(png_text(dir() + "/trust.png", "Description").find("1 outcomes decided outside the model"), std::string::npos)
       << png_text(dir() + "/trust.png", "Description");
 }

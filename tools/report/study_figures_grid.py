@@ -133,11 +133,23 @@ def line_figure(plt, study, xs, outputs, groups, fixed_for_x, notes):
 
 
 def cell_edges(values):
-    v = np.asarray(values, dtype=float)
-    if len(v) == 1:
-        return np.array([v[0] - 0.5, v[0] + 0.5])
-    mid = (v[1:] + v[:-1]) / 2
-    return np.concatenate([[v[0] - (mid[0] - v[0])], mid, [v[-1] + (v[-1] - mid[-1])]])
+    """Heat-map cells are categorical: one equal cell per value flown, at 0, 1, 2, ..., so a study
+    over 3, 4, 6 fins shows three cells (not a continuous axis on which 5 and 7 look flown)."""
+    return np.arange(len(values) + 1, dtype=float) - 0.5
+
+
+MAX_TICK_LABELS = 14
+
+
+def categorical_axis(axis, study, column, values):
+    """One tick per value flown, labelled with the value (every k-th label when there are many)."""
+    step = max(1, math.ceil(len(values) / MAX_TICK_LABELS))
+    axis.set_ticks(range(len(values)))
+    axis.set_ticklabels([grid_tick_text(v) if k % step == 0 else "" for k, v in enumerate(values)])
+
+
+def grid_tick_text(v):
+    return f"{v:g}" if isinstance(v, float) else str(v)
 
 
 def heat_grid(study, x, y, output, fixed):
@@ -189,12 +201,14 @@ def heat_figure(plt, study, x, y, output, facets, held, notes, fraction=False, b
     grids = [heat_grid(study, x, y, output, f) for f in fixed]
     finite = np.concatenate([g[2][np.isfinite(g[2])] for g in grids] + [np.array([])])
     vmin, vmax = (float(finite.min()), float(finite.max())) if finite.size else (0.0, 1.0)
-    cmap, norm = colour_scale(plt, output, vmin, vmax, fraction)
-    mesh = None
     most = max([int(g[5].max()) if g[5].size else 0 for g in grids] + [0])
+    cmap, norm = colour_scale(plt, output, vmin, vmax, fraction, yes_no=fraction and most <= 1 and not bands)
+    mesh = None
     for ax, combo, where, (xs, ys, z, bad, present, counted) in zip(axes.flat, combos, fixed, grids):
         mesh = ax.pcolormesh(cell_edges(xs), cell_edges(ys), np.ma.masked_invalid(z), cmap=cmap,
                              norm=norm, shading="flat")
+        categorical_axis(ax.xaxis, study, x, xs)
+        categorical_axis(ax.yaxis, study, y, ys)
         ex, ey = cell_edges(xs), cell_edges(ys)
         for j, i in zip(*np.nonzero(bad | ~present)):
             ax.add_patch(mpatches.Rectangle((ex[i], ey[j]), ex[i + 1] - ex[i], ey[j + 1] - ey[j], fill=False,
@@ -204,7 +218,7 @@ def heat_figure(plt, study, x, y, output, facets, held, notes, fraction=False, b
         finite_z = z[np.isfinite(z)]
         if ratio_output(output) and min(len(xs), len(ys)) >= 2 and finite_z.size and \
                 finite_z.min() < 1.0 < finite_z.max():  # where the induced roll equals the cant roll
-            ax.contour(xs, ys, np.ma.masked_invalid(z), levels=[1.0], colors="k", linewidths=1.2)
+            ax.contour(range(len(xs)), range(len(ys)), np.ma.masked_invalid(z), levels=[1.0], colors="k", linewidths=1.2)
         if combo:
             ax.set_title(", ".join(value_text(study, f, v) for f, v in zip(facets, combo)), fontsize=8)
     for ax in list(axes.flat)[len(combos):]:
@@ -215,6 +229,10 @@ def heat_figure(plt, study, x, y, output, facets, held, notes, fraction=False, b
         row[0].set_ylabel(label(y))
     bar = fig.colorbar(mesh, ax=axes.ravel().tolist(), shrink=0.9)
     bar.set_label(fraction_label(output, most) if fraction else label(output))
+    if fraction and most <= 1 and not bands:  # one yes/no row per cell: two colours, not a 0-1 scale
+        bar.set_ticks([0.0, 1.0])
+        bar.set_ticklabels(["false", "true"])
+        bar.set_label(output)
     if ratio_output(output):  # ticks either side of the centre 1, which the contour marks
         bar.set_ticks(sorted(set(np.linspace(norm.vmin, 1.0, 3)) | set(np.linspace(1.0, norm.vmax, 5))))
     note = (f"each cell: {'fraction true' if fraction else 'mean'} over up to {most} rows "
@@ -252,20 +270,35 @@ def write_cell_values(ax, study, x, y, xs, ys, z, where, bands, small):
             lo, hi = interval.get((xv, yv), (math.nan, math.nan))
             if not math.isnan(lo):
                 text += f"\n[{lo:.2f}, {hi:.2f}]"
-            ax.text(xv, yv, text, ha="center", va="center", fontsize=6 if small else 7,
+            ax.text(i, j, text, ha="center", va="center", fontsize=6 if small else 7,
                     color="white" if abs(z[j, i] - 0.5) > 0.3 else "black")
 
 
-def colour_scale(plt, output, vmin, vmax, fraction=False):
-    """viridis over the data range; for the lock-in margin a diverging scale centred on 1, blue where
-    the cant roll dominates and red where the induced roll does (the contour marks 1); for a
-    fraction or probability 0 (blue) to 1 (red), whatever the data's range."""
-    if fraction:
+def is_signed_margin(output):
+    """lock_in_margin and its summaries (mean_, min_, q05_...): its sign is the answer."""
+    return output == "lock_in_margin" or output.endswith("_lock_in_margin")
+
+
+def colour_scale(plt, output, vmin, vmax, fraction=False, yes_no=False):
+    """viridis over the data range; for the fins' induced-to-cant roll ratio a diverging scale
+    centred on 1, blue where the cant roll dominates and red where the induced roll does (the
+    contour marks 1); for the signed lock-in margin a diverging scale centred on 0, red where it is
+    negative (a capture: lock-in), blue where positive; for a fraction or probability 0 (blue) to 1
+    (red), whatever the data's range; for one yes/no value per cell two colours (blue false, red
+    true)."""
+    if yes_no:
+        cmap = mcolors.ListedColormap(["#4575b4", "#d73027"])
+        norm = mcolors.BoundaryNorm([-0.5, 0.5, 1.5], 2)
+    elif fraction:
         cmap = plt.get_cmap("RdYlBu_r").copy()
         norm = mcolors.Normalize(vmin=0.0, vmax=1.0)
     elif ratio_output(output):
         cmap = plt.get_cmap("RdBu_r").copy()
         norm = mcolors.TwoSlopeNorm(vcenter=1.0, vmin=min(vmin, 0.0), vmax=max(vmax, 2.0))
+    elif is_signed_margin(output):
+        cmap = plt.get_cmap("RdBu").copy()
+        span = max(abs(vmin), abs(vmax), 1e-12)
+        norm = mcolors.TwoSlopeNorm(vcenter=0.0, vmin=-span, vmax=span)
     else:
         cmap = plt.get_cmap("viridis").copy()
         norm = mcolors.Normalize(vmin=vmin, vmax=vmax if vmax > vmin else vmin + 1.0)
