@@ -2,6 +2,7 @@
 // reduced copies where the full run takes minutes (fewer draws, a looser certificate target: the
 // same files and the same kind of answer), into a scratch folder instead of results/; each
 // answer is checked in the files it names. A command added to or changed in the table is run too.
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -82,6 +83,10 @@ TEST(ReadmeNext, EveryCommandRunsAndStatesItsAnswer) {
       const json summary = json::parse(slurp(fs::path(out) / "summary.json"));
       EXPECT_TRUE(summary["lock_in"].get<bool>()) << "the README says the uncontrolled RVRTV locks in";
       EXPECT_EQ(summary["lock_in_status"], "ok");
+      // The answer in words on the terminal, from the same summary.
+      char at[32];
+      std::snprintf(at, sizeof at, "%.2f s", summary["lock_in_time_s"].get<double>());
+      EXPECT_THAT(r.err, HasSubstr(std::string("spinfin fly: locks in at ") + at));
       ++answered;
     } else if (args.rfind("plot", 0) == 0) {
       EXPECT_TRUE(fs::exists(fs::path(args.substr(5)) / "plot.png")) << command;
@@ -100,6 +105,7 @@ TEST(ReadmeNext, EveryCommandRunsAndStatesItsAnswer) {
       ++answered;
     } else if (args.rfind("study", 0) == 0) {
       EXPECT_TRUE(fs::exists(fs::path(out) / "results.csv"));
+      EXPECT_THAT(r.err, ::testing::ContainsRegex("lock_in in [0-9]+ of [0-9]+ flights \\([0-9]+ decided in valid flow\\)"));
       ++answered;
     }
   }

@@ -49,6 +49,29 @@ std::string default_cache_dir() {
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
+// The flight's answer in words on stderr after its summary JSON (issue 29): "spinfin fly: locks
+// in at 4.28 s (decided in valid flow; margin -0.589), alpha diverges at 4.82 s; peak alpha 8.86
+// deg at 35.00 s; final spin 1.04 Hz; status ok".
+std::string flight_answer_line(const nlohmann::ordered_json& s) {
+  const auto number = [&](const char* key, const char* format) {
+    if (!s.contains(key) || !s[key].is_number()) return std::string("?");
+    char text[48];
+    std::snprintf(text, sizeof text, format, s[key].get<double>());
+    return std::string(text);
+  };
+  const auto validity = [&](const std::string& outcome) {
+    const std::string status = s.value(outcome + "_status", std::string("ok"));
+    return status == "ok" ? std::string("decided in valid flow") : "decided under " + status;
+  };
+  std::string line = "spinfin fly: ";
+  line += s.value("lock_in", false) ? "locks in at " + number("lock_in_time_s", "%.2f") + " s" : std::string("no lock-in");
+  line += " (" + validity("lock_in") + "; margin " + number("lock_in_margin", "%+.3f") + ")";
+  if (s.value("alpha_divergence", false)) line += ", alpha diverges at " + number("alpha_divergence_time_s", "%.2f") + " s";
+  if (s.value("recovered", false)) line += ", recovers";
+  line += "; peak alpha " + number("peak_alpha_deg", "%.3g") + " deg at " + number("peak_alpha_time_s", "%.2f") + " s";
+  line += "; final spin " + number("final_spin_hz", "%.3g") + " Hz; status " + s.value("status", std::string("?"));
+  return line;
+}
 }  // namespace
 
 void register_fly(CLI::App& app) {
@@ -105,6 +128,7 @@ void register_fly(CLI::App& app) {
       summary = out.finish(r, s);
     });
     print_json(summary);
+    std::fprintf(stderr, "%s\n", flight_answer_line(summary).c_str());
   });
 }
 

@@ -10,6 +10,7 @@
 #include "studies/aggregate/outcome_trust.hpp"
 #include "studies/output/merge.hpp"
 #include "studies/output/most_likely_draws.hpp"
+#include "studies/output/outcome_counts.hpp"
 #include "studies/output/output_dir.hpp"
 #include "studies/run/distributed.hpp"
 #include "studies/run/progress.hpp"
@@ -84,6 +85,9 @@ void register_study(CLI::App& app) {
       if (s.not_ok)
         std::cerr << ", " << s.not_ok << (s.counts_outcomes ? " outcomes decided outside the model" : " with a status other than ok");
       std::cerr << '\n';
+      // The answer in words: how often each outcome happened, and how much of it in valid flow.
+      if (const std::string answer = studies::outcome_answer_line(study, o->out_dir); !answer.empty())
+        std::cerr << answer << '\n';
       if (studies::has_most_likely_draws(study) && !run.shard.sharded())
         for (const std::string& line : studies::most_likely_draw_lines(studies::read_ordered_json_file(
                  std::filesystem::path(o->out_dir) / studies::kMostLikelyDrawsFile, "")))
