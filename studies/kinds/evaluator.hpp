@@ -112,6 +112,12 @@ class Evaluator {
   // ("POINTER: value V is above U: why (source)", pointers inside the document), never errors;
   // called like validate_base. Default: none.
   virtual std::vector<std::string> unusual_inputs(const nlohmann::json& /*base*/) const { return {}; }
+  // The sample document reduced to what the evaluation reads: keys that the kind provably ignores
+  // here are removed (a flight's description; its control gains with the control off). Two
+  // values of a parameter with the same resolved inputs make the same rows, so the study is
+  // refused (spec_values.hpp). It must never remove an input that can change a row. Default:
+  // the document (a strict kind reads every key it accepts).
+  virtual nlohmann::json resolved_inputs(const nlohmann::json& sample) const { return sample; }
   // Throws SpecError at /base/KEY for a present numeric input outside its declared range.
   void check_input_ranges(const nlohmann::json& base) const;
   // Output columns: numbers, or yes/no outcomes (OutputColumn::boolean: 1 / 0 here, true / false

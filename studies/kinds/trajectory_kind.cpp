@@ -86,6 +86,18 @@ class TrajectoryEvaluator final : public Evaluator {
       return {};  // validate_base says what is wrong
     }
   }
+  // What the flight reads: not its description, and with the roll control off (the fixed-cant
+  // fins keep their initial cant) not the control's command, gain and actuator; its cant limit
+  // still bounds the initial cant and spans the tables' cant grid, so it stays.
+  nlohmann::json resolved_inputs(const nlohmann::json& sample) const override {
+    nlohmann::json r = sample;
+    r.erase("description");
+    if (r.contains("control") && r["control"].is_object() && r["control"].contains("enabled") &&
+        r["control"]["enabled"] == false)
+      for (const char* key : {"gain_s", "cant_rate_limit_deg_s", "time_constant_s", "spin_schedule"})
+        r["control"].erase(key);
+    return r;
+  }
   // Outcomes (lock_in, alpha_divergence, recovered) are their own columns, true / false; the
   // row status says only whether the numbers can be trusted (docs/resonance-metrics.md).
   std::vector<OutputColumn> outputs() const override {

@@ -211,6 +211,7 @@ Json optimization_record(const OptimizationSpec& spec, const std::vector<std::st
   r["optimization_hash"] = hash_text(spec.hash);
   r["complete"] = trace != nullptr;
   r["columns"] = columns;
+  if (!spec.warnings.empty()) r["warnings"] = spec.warnings;  // legal but unusual values (docs/optimize.md)
   r["starts"] = Json::array();
   for (std::size_t c = 0; c < spec.case_values.size(); ++c)
     for (std::uint64_t k = 0; k < s.multistart.starts; ++k) {

@@ -4,6 +4,8 @@
 // optimization_settings.cpp.
 #include "studies/optimize/optimization_spec.hpp"
 
+#include <algorithm>
+#include <functional>
 #include <set>
 
 #include "studies/design/design.hpp"
@@ -90,6 +92,13 @@ nlohmann::json parse_variable(const nlohmann::json& j, const std::string& ptr, c
   return entry;
 }
 
+// A warning of a study built from the file ("POINTER: text") under the file's own pointer; kept once.
+void add_warning(OptimizationSpec& s, const std::string& warning, const std::function<std::string(const std::string&)>& relocate) {
+  const std::size_t colon = warning.find(": ");
+  const std::string w = colon == std::string::npos ? warning : relocate(warning.substr(0, colon)) + warning.substr(colon);
+  if (std::find(s.warnings.begin(), s.warnings.end(), w) == s.warnings.end()) s.warnings.push_back(w);
+}
+
 // The variables (and the cases) as a grid study of the kind on the base: paths, value types and
 // every bound and initial value are checked by the kind like a study's parameter values.
 void parse_candidates(const nlohmann::json& doc, OptimizationSpec& s) {
@@ -114,6 +123,8 @@ void parse_candidates(const nlohmann::json& doc, OptimizationSpec& s) {
     throw relocated(e, candidate_pointer(e.pointer(), vars.size()));
   }
   for (std::size_t i = 0; i < vars.size(); ++i) s.settings.variables[i].name = s.candidates.parameters[i].column;
+  for (const std::string& w : s.candidates.warnings)
+    add_warning(s, w, [&](const std::string& p) { return candidate_pointer(p, vars.size()); });
   if (s.has_cases) s.case_values = s.candidates.parameters.back().values;
   else s.case_values = {nullptr};
   s.settings.cases = s.case_values.size();
@@ -136,7 +147,9 @@ void parse_samples(const nlohmann::json& doc, OptimizationSpec& s) {
       throw relocated(e, inside ? "/samples" + p : p);
     }
   };
+  const auto in_samples = [](const std::string& p) { return p.rfind("/parameters", 0) == 0 ? "/samples" + p : p; };
   s.samples = parse_set("design");
+  for (const std::string& w : s.samples->warnings) add_warning(s, w, in_samples);
   if (j.contains("fresh_design")) {
     s.fresh_samples = parse_set("fresh_design");
     if (s.fresh_samples->design.seed == s.samples->design.seed && is_random(s.samples->design.type))

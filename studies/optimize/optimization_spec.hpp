@@ -56,6 +56,9 @@ struct OptimizationSpec {
   std::optional<ChanceSettings> chance;     // with chance constraints: the stages and the certificate
   std::optional<WorstCaseSettings> worst_case;  // with worst-case constraints: the inner search
   OptimizerSettings settings;               // objective / constraints index `terms`
+  // Legal but unusual values (Evaluator::unusual_inputs) named by their pointers in the file: said
+  // on stderr by `spinfin optimize` and kept in optimization.json's "warnings".
+  std::vector<std::string> warnings;
   nlohmann::json resolved;                  // canonical resolved form (optimization.json, hash)
   nlohmann::json source;                    // the file as read, and the folder its names are relative to
   std::filesystem::path source_dir;         // (a target sweep parses one variant per target)

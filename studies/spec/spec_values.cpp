@@ -58,6 +58,30 @@ std::vector<Candidate> distribution_candidates(const Distribution& d, const std:
   return c;
 }
 
+// Whether another parameter sets a key in the same top-level block (control.enabled next to
+// control.gain_s): then what one value alone resolves to says nothing about the rows.
+bool shares_block(const std::vector<const Parameter*>& params, std::size_t i) {
+  for (std::size_t j = 0; j < params.size(); ++j)
+    if (j != i && params[j]->path.steps[0].key == params[i]->path.steps[0].key) return true;
+  return false;
+}
+
+// Refuses parameter i when its distinct values, each applied alone, give the kind the same
+// resolved inputs (Evaluator::resolved_inputs): every row would repeat the others.
+void check_changes_inputs(const Study& study, const std::vector<const Parameter*>& params, std::size_t i,
+                          const std::vector<std::pair<nlohmann::json, nlohmann::json>>& resolved) {
+  if (resolved.size() < 2 || shares_block(params, i)) return;
+  for (std::size_t k = 1; k < resolved.size(); ++k)
+    if (resolved[k].second != resolved[0].second) return;
+  const nlohmann::json& a = resolved[0].first;
+  const nlohmann::json& b = resolved[1].first;
+  throw SpecError(study.parameter_pointer(i),
+                  params[i]->path.text + " changes no input of the evaluation: its values " + short_dump(a) + " and " +
+                      short_dump(b) + " give kind '" + study.kind +
+                      "' the same inputs, so every row would repeat (e.g. a control setting with \"control\": "
+                      "{\"enabled\": false}, or a description); remove it or make it count");
+}
+
 }  // namespace
 
 std::vector<std::string> check_parameter_values(const Study& study, const nlohmann::json& doc) {
@@ -73,6 +97,7 @@ std::vector<std::string> check_parameter_values(const Study& study, const nlohma
     const nlohmann::json& entry = outer ? doc["parameters"][k] : doc["design"]["inner"]["parameters"][k];
     const std::vector<Candidate> candidates =
         p.distribution ? distribution_candidates(*p.distribution, ptr) : list_candidates(p, entry, ptr);
+    std::vector<std::pair<nlohmann::json, nlohmann::json>> resolved;  // distinct value, its resolved inputs
     for (const auto& [where, value] : candidates) {
       nlohmann::json trial = study.base;
       try {
@@ -90,7 +115,10 @@ std::vector<std::string> check_parameter_values(const Study& study, const nlohma
       for (const std::string& w : study.evaluator->unusual_inputs(trial))  // those of this value, not the base's
         if (std::find(of_base.begin(), of_base.end(), w) == of_base.end())
           warnings.push_back(where + ": with " + p.path.text + " = " + short_dump(value) + ": /base" + w);
+      const bool seen = std::any_of(resolved.begin(), resolved.end(), [&](const auto& r) { return r.first == value; });
+      if (!seen) resolved.emplace_back(value, study.evaluator->resolved_inputs(trial));
     }
+    check_changes_inputs(study, params, i, resolved);
   }
   return warnings;
 }

@@ -151,6 +151,70 @@ TEST(CliRefusedInputs, UnusualValuesAreWarnedAbout) {
   EXPECT_EQ(json::parse(slurp(dir.path() / "st" / "study.json"))["warnings"], json::array({cant}));
 }
 
+// RVRTV without roll control as a study or optimization base (the vehicle by absolute path).
+json uncontrolled_base() {
+  json base = read("configs/scenarios/rvrtv-uncontrolled.json");
+  base["vehicle"] = source_path("configs/vehicles/rvrtv.json");
+  base["stop"]["max_time_s"] = 0.2;
+  return base;
+}
+
+json study_over(const json& base, const json& parameters) {
+  return {{"kind", "trajectory"}, {"base", base}, {"parameters", parameters}};
+}
+
+// A parameter whose values all give the flight the same inputs (the resolved scenario, not the
+// document) is refused naming it; one that changes what the flight reads is not, and neither is
+// one whose effect another parameter switches on.
+TEST(CliRefusedInputs, AParameterThatChangesNoInputIsRefused) {
+  TempDir dir("dead-parameter");
+  const json base = uncontrolled_base();  // "control": {"enabled": false}
+  const auto study_cli = [&](const json& study) {
+    write_text(dir.path() / "study.json", study.dump());
+    return run_cli("study " + (dir / "study.json") + " --out " + (dir / "out"));
+  };
+  expect_refused(study_cli(study_over(base, json::array({{{"path", "control.gain_s"}, {"values", {0.1, 0.5}}}}))),
+                 {"/parameters/0: control.gain_s changes no input of the evaluation: its values 0.1 and 0.5 give "
+                  "kind 'trajectory' the same inputs, so every row would repeat"});
+  expect_refused(study_cli(study_over(base, json::array({{{"path", "initial.spin_hz"}, {"values", {2.0, 2.5}}},
+                                                         {{"path", "description"}, {"values", {"a", "b"}}}}))),
+                 {"/parameters/1: description changes no input of the evaluation"});
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+
+  // Read by the flight: the cant limit spans the tables' cant grid even with the control off;
+  // the gain counts where another parameter turns the control on.
+  EXPECT_NO_THROW(studies::parse_study(study_over(base, json::array({{{"path", "control.cant_limit_deg"}, {"values", {5, 8}}}}))));
+  EXPECT_NO_THROW(studies::parse_study(study_over(base, json::array({{{"path", "control.gain_s"}, {"values", {0.1, 0.5}}},
+                                                                      {{"path", "control.enabled"}, {"values", {true, false}}}}))));
+  json on = base;
+  on["control"]["enabled"] = true;
+  on["vehicle_overrides"] = json::object();
+  EXPECT_NO_THROW(studies::parse_study(study_over(on, json::array({{{"path", "control.gain_s"}, {"values", {0.1, 0.5}}}}))));
+
+  // A design variable likewise, under the optimization file's own pointer.
+  const json opt = {{"kind", "trajectory"}, {"base", base},
+                    {"variables", json::array({{{"path", "control.gain_s"}, {"min", 0.0}, {"max", 1.0}, {"initial", 0.5}}})},
+                    {"objective", {{"minimize", "peak_alpha_deg"}}}, {"algorithm", "LN_COBYLA"},
+                    {"stop", {{"max_evaluations", 2}}}};
+  write_text(dir.path() / "opt.json", opt.dump());
+  expect_refused(run_cli("optimize " + (dir / "opt.json") + " --out " + (dir / "out")),
+                 {"/variables/0: control.gain_s changes no input of the evaluation: its values 0.0 and 1.0"});
+}
+
+// An optimization's unusual values are warned about like a study's, under the file's pointers,
+// and kept in the spec that optimization.json records.
+TEST(CliRefusedInputs, AnOptimizationWarnsOfUnusualValues) {
+  json base = uncontrolled_base();
+  base["control"]["cant_limit_deg"] = 15.0;
+  const json opt = {{"kind", "trajectory"}, {"base", base},
+                    {"variables", json::array({{{"path", "initial.cant_deg"}, {"min", 1.0}, {"max", 12.0}, {"initial", 3.0}}})},
+                    {"objective", {{"minimize", "peak_alpha_deg"}}}, {"algorithm", "LN_COBYLA"},
+                    {"stop", {{"max_evaluations", 2}}}};
+  const studies::OptimizationSpec spec = studies::parse_optimization(opt);
+  EXPECT_EQ(spec.warnings, std::vector<std::string>({"/variables/0/max: with initial.cant_deg = 12.0: /base/initial/cant_deg: "
+                                                     "value 12 is above 10: beyond the paper's largest fin cant, 10 deg"}));
+}
+
 TEST(CliRefusedInputs, TheWrongKindOfFileIsNamed) {
   const std::string vehicle = source_path("configs/vehicles/rvrtv.json");
   const std::string scenario = source_path("configs/scenarios/rvrtv-controlled.json");
@@ -183,7 +247,7 @@ TEST(CliRefusedInputs, NoShippedConfigurationIsRefused) {
               EXPECT_EQ(studies::unusual_vehicle_inputs(studies::load_vehicle(p.string()), ""), std::vector<std::string>{});
             }},
            {"studies", [](const fs::path& p) { EXPECT_EQ(studies::load_study(p).warnings, std::vector<std::string>{}); }},
-           {"optimize", [](const fs::path& p) { (void)studies::load_optimization(p); }}})
+           {"optimize", [](const fs::path& p) { EXPECT_EQ(studies::load_optimization(p).warnings, std::vector<std::string>{}); }}})
     for (const auto& entry : fs::directory_iterator(configs / folder)) {
       if (entry.path().extension() != ".json") continue;
       EXPECT_NO_THROW(load(entry.path())) << entry.path();

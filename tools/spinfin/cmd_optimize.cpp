@@ -8,6 +8,7 @@
 
 #include "studies/optimize/run_optimization.hpp"
 #include "studies/run/distributed.hpp"
+#include "studies/spec/notice.hpp"
 #include "tools/spinfin/cli_common.hpp"
 #include "tools/spinfin/mpi_world.hpp"
 #include "tools/spinfin/cli_options.hpp"
@@ -41,6 +42,8 @@ void register_optimize(CLI::App& app) {
   cmd->callback([o] {
     // Everything is validated before the output folder is looked at or anything runs.
     const studies::OptimizationSpec spec = studies::load_optimization(o->file);
+    if (studies::notices_enabled() && !o->quiet)
+      for (const std::string& w : spec.warnings) std::fprintf(stderr, "spinfin optimize: warning: %s\n", w.c_str());
     studies::OptimizeOptions run;
     run.threads = o->threads;
     run.out_dir = o->out_dir;
