@@ -67,12 +67,24 @@ void write_lock_in_grid(const PlotFolder& f) {
 
 TEST_F(PlotFolder, LockInGridDefaultsToHeatMapsOfTheLockInFraction) {
   write_lock_in_grid(*this);
-  // plot.png: lock_in over cant (4 values, x) x fin_count, facets trim x cg (4 panels, one row per
-  // cell); then alpha_divergence, then the numeric outputs.
-  expect_pngs(dir(), {dir() + "/plot.png", dir() + "/plot-alpha_divergence.png", dir() + "/plot-peak_alpha_deg.png",
-                      dir() + "/plot-lock_in_margin.png"},
+  // plot.png: the design (cant, 4 values, x; fin_count, y), each cell the fraction of its 4 flights
+  // over the asymmetries (trim x CG offset) that lock in; plot-asymmetries.png: one panel per
+  // asymmetry, one flight per cell; then alpha_divergence, then the numeric outputs.
+  expect_pngs(dir(), {dir() + "/plot.png", dir() + "/plot-asymmetries.png", dir() + "/plot-alpha_divergence.png",
+                      dir() + "/plot-peak_alpha_deg.png", dir() + "/plot-lock_in_margin.png"},
               {"case: lock-in-grid", "48 rows", "1 not ok: 1 outside_table"});
-  const PngImage png = read_png(dir_ / "plot.png");
+  const PngImage design = read_png(dir_ / "plot.png");
+  // Thresholds n (trim + cg) / 2 over the four asymmetries: cant 1 locks in on all 4 for every n,
+  // cant 8 on none; n = 2 at cant 2 on 3 of 4, n = 3 at cant 4 on 1 of 4, n = 4 at cant 4 on 3.
+  EXPECT_GT(pixels_of_colour(design, kLockedIn, 6), 4 * kCellPixels) << "five designs lock in on every asymmetry";
+  EXPECT_GT(pixels_of_colour(design, kNotLockedIn, 6), 3 * kCellPixels) << "four designs on none";
+  EXPECT_GE(flat_colours(design, kCellPixels), 4u) << "0, 1/4, 3/4 and 1";
+  EXPECT_LT(pixels_of_colour(design, kYes, 6), kCellPixels / 10) << "no cell in a yes/no colour: fractions";
+  EXPECT_NE(png_text(dir_ / "plot.png", "Description")
+                .find("each cell over all 4 combinations of trim angle (deg), cg offset y over d (the asymmetries)"),
+            std::string::npos)
+      << png_text(dir_ / "plot.png", "Description");
+  const PngImage png = read_png(dir_ / "plot-asymmetries.png");
   EXPECT_GT(pixels_of_colour(png, kYes, 6), 2 * kCellPixels) << "locked-in cells";
   EXPECT_GT(pixels_of_colour(png, kNo, 6), 2 * kCellPixels) << "cells without lock-in";
   EXPECT_EQ(pixels_of_colour(png, "#fffebe", 6), 0u) << "no in-between colour where each cell holds one row";

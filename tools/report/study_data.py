@@ -135,6 +135,9 @@ class Study:
         names += [n for n in (last_key(p.get("path", "")) for p in self.spec_parameters) if n not in names]
         self.parameters = [n for n in names if n in header]
         self.parameters += [n for n in self.inner_parameters if n in header and n not in self.parameters]
+        self.asymmetries = [p.get("name") or p.get("path", "") for p in self.spec_parameters
+                            if last_key(p.get("path", "")) in ASYMMETRY_KEYS]
+        self.asymmetries = [n if n in header else last_key(n) for n in self.asymmetries]
         declared_outputs = [o for o in spec.get("outputs", []) if o in header]
         self.declared_outputs = declared_outputs
         if not self.parameters and declared_outputs:  # no parameter names: what is not an output
@@ -208,6 +211,13 @@ def validity_column(columns, column):
 
 OUTCOME_ORDER = ["lock_in", "alpha_divergence", "recovered"]
 Z95 = 1.959963984540054  # the normal quantile of 0.975, as studies/aggregate/aggregate.hpp kZ95
+
+
+# The vehicle's mass and aerodynamic asymmetries (the tolerances a design is flown over, not what a
+# designer chooses): parameters ending in these keys are averaged over in a grid's first picture.
+ASYMMETRY_KEYS = {"cg_offset_m", "cg_offset_x_m", "cg_offset_y_m", "cg_offset_z_m", "cg_offset_y_over_d",
+                  "principal_axis_tilt_deg", "principal_axis_tilt_pitch_deg", "principal_axis_tilt_yaw_deg",
+                  "trim_alpha_deg", "trim_angle_deg", "trim_plane_roll_deg"}
 
 
 def last_key(path):

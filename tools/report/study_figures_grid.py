@@ -181,11 +181,11 @@ def heat_grid(study, x, y, output, fixed):
     return xs, ys, z, bad, present, counted
 
 
-def heat_figure(plt, study, x, y, output, facets, held, notes, fraction=False, bands=None):
+def heat_figure(plt, study, x, y, output, facets, held, notes, fraction=False, bands=None, counts=False):
     """A heat map of `output` over x-y; small multiples over the `facets` columns (at most two),
     the other varied parameters at their `held` values. `fraction`: the output is a fraction or
     probability (fixed 0-1 scale, blue none to red all, each cell's value written in it, with its
-    interval from the `bands` columns (low, high) when given)."""
+    interval from the `bands` columns (low, high) when given, else with `counts` as "k of n")."""
     t = study.table
     values = [t.distinct(f) for f in facets]
     if len(facets) == 2:
@@ -214,7 +214,8 @@ def heat_figure(plt, study, x, y, output, facets, held, notes, fraction=False, b
             ax.add_patch(mpatches.Rectangle((ex[i], ey[j]), ex[i + 1] - ex[i], ey[j + 1] - ey[j], fill=False,
                                             hatch="xxx", edgecolor="0.3", linewidth=0))
         if fraction and (bands or most > 1) and len(xs) * len(ys) <= 64:
-            write_cell_values(ax, study, x, y, xs, ys, z, where, bands, small=len(combos) > 1)
+            write_cell_values(ax, study, x, y, xs, ys, z, where, bands, small=len(combos) > 1,
+                              counted=counted if counts else None)
         finite_z = z[np.isfinite(z)]
         if ratio_output(output) and min(len(xs), len(ys)) >= 2 and finite_z.size and \
                 finite_z.min() < 1.0 < finite_z.max():  # where the induced roll equals the cant roll
@@ -237,13 +238,13 @@ def heat_figure(plt, study, x, y, output, facets, held, notes, fraction=False, b
         bar.set_ticks(sorted(set(np.linspace(norm.vmin, 1.0, 3)) | set(np.linspace(1.0, norm.vmax, 5))))
     note = (f"each cell: {'fraction true' if fraction else 'mean'} over up to {most} rows "
             "(the parameters on no axis and no facet)")
-    if most > 1 and note not in notes:
+    if most > 1 and note not in notes and not counts:  # with counts each cell says its n
         notes.append(note)
     if any(g[3].any() for g in grids):
         handles = [mpatches.Patch(facecolor="white", hatch="xxx", edgecolor="0.3",
                                   label="not every value decided in valid flow"),
                    mpatches.Patch(facecolor="0.85", label="no value")]
-        fig.legend(handles=handles, loc="upper right", bbox_to_anchor=(1.0, 0.0), fontsize=7, ncol=2)
+        fig.legend(handles=handles, loc="upper right", bbox_to_anchor=(1.0, 0.0), fontsize=7, ncol=1)
     return fig
 
 
@@ -254,8 +255,9 @@ def fraction_label(column, rows_per_cell):
     return f"fraction of rows with {column} true" if rows_per_cell > 1 else f"{column} (1 = true)"
 
 
-def write_cell_values(ax, study, x, y, xs, ys, z, where, bands, small):
-    """Each cell's fraction in it; with `bands` (summary.csv) its 95% interval below."""
+def write_cell_values(ax, study, x, y, xs, ys, z, where, bands, small, counted=None):
+    """Each cell's fraction in it; with `bands` (summary.csv) its 95% interval below, with
+    `counted` (rows per cell) "k of n"."""
     t = study.table
     interval = {}
     if bands:
@@ -270,8 +272,11 @@ def write_cell_values(ax, study, x, y, xs, ys, z, where, bands, small):
             lo, hi = interval.get((xv, yv), (math.nan, math.nan))
             if not math.isnan(lo):
                 text += f"\n[{lo:.2f}, {hi:.2f}]"
-            ax.text(i, j, text, ha="center", va="center", fontsize=6 if small else 7,
-                    color="white" if abs(z[j, i] - 0.5) > 0.3 else "black")
+            elif counted is not None:
+                n = int(counted[j, i])
+                text += f"\n{round(z[j, i] * n)} of {n}"
+            ax.text(i, j, text, ha="center", va="center", fontsize=6 if small else 7, color="black",
+                    bbox=dict(facecolor="white", alpha=0.75, edgecolor="none", pad=1.5))  # legible over hatching
 
 
 def is_signed_margin(output):

@@ -46,25 +46,61 @@ def heat_axes(frame, columns):
 
 
 def lock_in_grid_figures(plt, study):
-    """None unless the study is a grid with an outcome and two numeric parameters."""
+    """None unless the study is a grid with an outcome and two numeric parameters. Over a design
+    (two or more numeric parameters that are not asymmetries) flown over asymmetries (CG offset,
+    trim, tilt: study_data.ASYMMETRY_KEYS) the first picture is each outcome's fraction over every
+    asymmetry, per design; the asymmetry panels follow as plot-asymmetries.png (and with --facet)."""
     if study.design != "grid" or not study.outcomes:
         return None
     frame = study_frame(study)
-    axes = heat_axes(frame, study.parameters)
+    design = [c for c in study.parameters if c not in study.asymmetries]
+    over_asymmetries = len(numeric_axes(frame, design)) >= 2 and \
+        any(len(study.table.distinct(c)) > 1 for c in study.asymmetries)
+    axes = heat_axes(frame, design if over_asymmetries else study.parameters)
     if axes is None:
         return None
     x, y, extras = axes
+    order = study.outcomes + [o for o in study.numeric_outputs() if o not in study.outcomes]
+    if over_asymmetries:
+        return design_figures(plt, study, frame, x, y, extras, order)
     notes = []
     facets, _ = grid.limit_combinations(study, extras[:2], grid.MAX_FACETS, [])
     averaged = [c for c in extras if c not in facets]
     if averaged:
         notes.append("each cell over every value of " + ", ".join(label(c) for c in averaged))
-    order = study.outcomes + [o for o in study.numeric_outputs() if o not in study.outcomes]
 
     def draw(output):
         return lambda: grid.heat_figure(plt, study, x, y, output, facets, {}, notes,
                                         fraction=output in study.outcomes)
     return [("" if k == 0 else output, draw(output), notes) for k, output in enumerate(order)]
+
+
+def design_figures(plt, study, frame, x, y, extras, order):
+    """Per design cell: each outcome's fraction (k of n written in the cell) and each output's mean
+    over every combination of the asymmetries; then the first outcome per asymmetry combination."""
+    asymmetries = [c for c in study.asymmetries if len(study.table.distinct(c)) > 1]
+    designs = [c for c in extras if c not in asymmetries]  # further design parameters: panels
+    facets, held = grid.limit_combinations(study, designs[:2], grid.MAX_FACETS, [])
+    combos = 1
+    for c in asymmetries:
+        combos *= len(study.table.distinct(c))
+    notes = [f"each cell over all {combos} combinations of " + ", ".join(label(c) for c in asymmetries) +
+             " (the asymmetries); per asymmetry: plot-asymmetries.png"]
+    figures = []
+    for k, output in enumerate(order):
+        figures.append(("" if k == 0 else output,
+                        lambda output=output: grid.heat_figure(plt, study, x, y, output, facets, held, notes,
+                                                               fraction=output in study.outcomes, counts=True),
+                        notes))
+    panel_notes = []
+    panels, panel_held = grid.limit_combinations(study, asymmetries[:2], grid.MAX_FACETS, panel_notes)
+    rest = [c for c in asymmetries[2:] + designs if c not in panels]
+    if rest:
+        panel_notes.append("each cell over every value of " + ", ".join(label(c) for c in rest))
+    figures.insert(1, ("asymmetries", lambda: grid.heat_figure(plt, study, x, y, order[0], panels, panel_held,
+                                                              panel_notes, fraction=order[0] in study.outcomes),
+                       panel_notes))
+    return figures
 
 
 def nested_figures(plt, study):
