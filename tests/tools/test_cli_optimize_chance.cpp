@@ -101,6 +101,20 @@ TEST(CliOptimizeChance, FindsTheClosedFormOptimumOfItsLevelAndCertifiesIt) {
   EXPECT_THAT(r.err, HasSubstr("  capacity = "));
   EXPECT_THAT(r.err, HasSubstr("a draw fails when: failure is true"));
   EXPECT_THAT(r.err, HasSubstr("target 5 %: certified"));
+  // The picture's design space states the certificate (best.json's numbers) and puts the best
+  // design on the objective-against-capacity curve.
+  ASSERT_EQ(run_cli("plot " + (dir / "o")).exit_code, 0);
+  const CliResult facts = run_command("/usr/bin/python3 " + source_path("tools/report/figure_facts.py") + " " + (dir / "o"));
+  ASSERT_EQ(facts.exit_code, 0) << facts.err;
+  const json space = json::parse(facts.out)[0]["panels"][0];
+  const json& cert = best["certificate"];
+  char bound[64];
+  std::snprintf(bound, sizeof bound, "%.3g %%", 100 * cert["upper_bound"].get<double>());
+  EXPECT_THAT(space["title"].get<std::string>(),
+              HasSubstr(std::string("certificate: P(failure) \u2264 ") + bound + " at 95 % confidence (" +
+                        std::to_string(cert["failures"].get<int>()) + " failures in " +
+                        std::to_string(cert["fresh_samples"].get<int>()) + " fresh draws); target 5 %: certified"));
+  EXPECT_EQ(space["series"]["best design"][0][0], best["best"]["variables"]["capacity"]);
 }
 
 TEST(CliOptimizeChance, WithoutACertificateItSaysSoAndExitsOne) {

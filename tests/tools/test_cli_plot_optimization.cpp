@@ -1,10 +1,14 @@
 // `spinfin plot DIR` on a real `spinfin optimize` folder (two starts of the constrained
-// Rosenbrock problem, test-only kind): the convergence of each start, the constraint violation
-// and the design variables are drawn - counted as pixels of each start's colour and of the red
-// crosses of the infeasible evaluations (tools/report/optimization_figure.py).
+// Rosenbrock problem, test-only kind): the design space (every evaluation over x, y, the best
+// design, the constraint boundary) beside the convergence of each start, the constraint violation
+// and the design variables - counted as pixels of each start's colour and of the red crosses of
+// the infeasible evaluations, and read off the figure objects (tools/report/figure_facts.py,
+// tools/report/optimization_figure.py, optimization_space.py).
 #include <gtest/gtest.h>
 
 #include <filesystem>
+
+#include <nlohmann/json.hpp>
 
 #include "tests/studies/study_test_support.hpp"
 #include "tests/support/png.hpp"
@@ -34,14 +38,32 @@ TEST(CliPlotOptimization, DrawsEachStartsConvergenceViolationAndVariables) {
   EXPECT_EQ(r.out, (dir / "opt/plot.png") + "\n");
   const PngImage png = read_png(dir.path() / "opt/plot.png");
   ASSERT_GT(png.width, 100u);
-  // Four panels (objective, violation, x, y) stacked: taller than wide.
-  EXPECT_GT(png.height, png.width);
+  // The design space on the left, four panels (objective, violation, x, y) stacked on the right.
+  EXPECT_GT(png.width, png.height);
   for (const auto& [what, colour, least] : {std::tuple{"start 0", kStart0, 1500u}, std::tuple{"start 1", kStart1, 1500u},
                                             std::tuple{"infeasible crosses", kInfeasible, 30u}}) {
     const std::size_t n = pixels_of_colour(png, colour);
     EXPECT_GT(n, least) << what << " (" << colour << ") is not drawn: " << n << " pixels";
     RecordProperty(std::string("pixels_") + what, std::to_string(n));
   }
+
+  // The design space: every evaluation at its (x, y), feasible or not as history.csv says, the
+  // best design where best.json puts it, the disk's boundary (evaluations on both sides of it).
+  const CliResult facts_run = run_command("/usr/bin/python3 " + source_path("tools/report/figure_facts.py") + " " + (dir / "opt"));
+  ASSERT_EQ(facts_run.exit_code, 0) << facts_run.err;
+  const auto space = nlohmann::json::parse(facts_run.out)[0]["panels"][0];
+  EXPECT_EQ(space["title"], "design space: best design feasible") << space["title"];
+  const auto& series = space["series"];
+  std::size_t feasible = 0, rows = 0;
+  for (std::size_t at = history.find(",true,ok,"); at != std::string::npos; at = history.find(",true,ok,", at + 1)) ++feasible;
+  for (char c : history) rows += c == '\n';
+  ASSERT_TRUE(series.contains("feasible evaluation")) << space.dump();
+  EXPECT_EQ(series["feasible evaluation"][0].size(), feasible);
+  EXPECT_EQ(series["feasible evaluation"][0].size() + series["infeasible evaluation"][0].size(), rows - 1);
+  EXPECT_TRUE(series.contains("constraint boundary (interpolated)")) << space.dump();
+  const auto best = nlohmann::json::parse(slurp(dir.path() / "opt/best.json"))["best"]["variables"];
+  EXPECT_EQ(series["best design"][0][0], best["x"]);
+  EXPECT_EQ(series["best design"][1][0], best["y"]);
 }
 
 }  // namespace

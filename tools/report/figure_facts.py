@@ -9,12 +9,16 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import plot_study  # noqa: E402
-from study_data import Choice, open_folder  # noqa: E402
+from study_data import Choice, Optimization, open_folder  # noqa: E402
 
 
 def panel_facts(ax):
     facts = {"xticks": [t.get_text() for t in ax.get_xticklabels()],
-             "yticks": [t.get_text() for t in ax.get_yticklabels()]}
+             "yticks": [t.get_text() for t in ax.get_yticklabels()],
+             "title": ax.get_title(),
+             # each labelled series (legend entries): its points
+             "series": {line.get_label(): [[float(v) for v in line.get_xdata()], [float(v) for v in line.get_ydata()]]
+                        for line in ax.get_lines() if not line.get_label().startswith("_")}}
     for c in ax.collections:
         norm = getattr(c, "norm", None)
         if norm is not None and hasattr(c, "get_array") and c.get_array() is not None:
@@ -28,7 +32,10 @@ def panel_facts(ax):
 def main(folder):
     plot_study.load_matplotlib()
     study = open_folder(folder)
-    figures = plot_study.study_figures(study, None, Choice())
+    if isinstance(study, Optimization):
+        figures = [("", lambda: plot_study.optimization_figure(plot_study.plt, study, []), [])]
+    else:
+        figures = plot_study.study_figures(study, None, Choice())
     out = []
     for name, draw, _ in figures:
         fig = draw()

@@ -1,6 +1,9 @@
 """The figure of an optimization folder (`spinfin plot DIR` on a `spinfin optimize` output).
 
-Convergence per start (one colour per start, or per case and start): the objective of every
+On the left the design space (optimization_space.py): every evaluation over the first two design
+variables (feasible dots, infeasible red crosses), the best design as a star, the constraint
+boundary interpolated over the evaluations, and the answer (the certificate, or the fresh-set
+check) in its title. On the right the convergence per start (one colour per start, or per case and start): the objective of every
 evaluation against its index in the start (feasible points as dots, infeasible ones as red
 crosses) with the start's best feasible value so far as a step line; the largest constraint
 violation of every evaluation (symlog axis, 0 = feasible); then one panel per design variable
@@ -10,6 +13,7 @@ import math
 
 import numpy as np
 
+import optimization_space
 from study_data import label
 
 MAX_VARIABLE_PANELS = 6
@@ -42,8 +46,10 @@ def optimization_figure(plt, opt, notes):
     if len(opt.variables) > MAX_VARIABLE_PANELS:
         notes.append(f"first {MAX_VARIABLE_PANELS} of {len(opt.variables)} variables drawn")
     panels = 1 + (opt.violation is not None) + len(variables)
-    fig, axes = plt.subplots(panels, 1, figsize=(8, 2.6 * panels + 0.8), squeeze=False, layout="constrained",
-                             sharex=True)
+    fig = plt.figure(figsize=(14, max(2.6 * panels + 0.8, 6.5)), layout="constrained")
+    space_area, right = fig.subfigures(1, 2, width_ratios=[1.0, 1.1])
+    optimization_space.design_space(space_area.subplots(), opt, notes)
+    axes = right.subplots(panels, 1, squeeze=False, sharex=True)
     axes = [a[0] for a in axes]
     starts = series(opt)
     overall = math.inf if opt.minimize else -math.inf

@@ -348,6 +348,9 @@ class Optimization:
         case_column = (spec.get("cases") or {}).get("name")
         self.cases = self.table.raw.get(case_column, [""] * rows) if case_column else [""] * rows
         self.violation = self.table.num.get("max_violation")
+        self.constraints = [c for c in spec.get("constraints", []) if isinstance(c, dict)]
+        best = os.path.join(folder, "best.json")
+        self.best = read_json(best) if os.path.exists(best) else None
         declared = [v for v in spec.get("variables", []) if isinstance(v, dict) and v.get("name") in self.table.num]
         self.bounds = {v["name"]: (v["min"], v["max"]) for v in declared if "min" in v and "max" in v}
         if declared:
