@@ -30,8 +30,37 @@ std::string unit_of(const std::string& c) {
   return "";
 }
 
+namespace {
+
+// "constraints: NAME = V >= B (met), ..." of the best design.
+std::string constraint_line(const OptimizationSpec& spec, const Record& best) {
+  const OptimizerSettings& s = spec.settings;
+  std::string line = "constraints: ";
+  for (std::size_t c = 0; c < s.constraints.size(); ++c) {
+    const MetricBound& b = s.constraints[c];
+    const Term& t = spec.terms[b.metric];
+    const bool met = !best.assessment.failed && best.assessment.constraint_values[c] <= s.constraint_tolerance;
+    if (c > 0) line += ", ";
+    line += t.column + " = " + with_unit(best.result.metrics[b.metric], t.output) + (b.lower ? " >= " : " <= ") +
+            with_unit(b.bound, t.output) + (met ? " (met)" : " (NOT met)");
+  }
+  return line;
+}
+
+// "fresh set (N draws the optimizer never saw): lock_in on K (P %, 95 % Wilson L-H %)".
+std::string fresh_line(const nlohmann::ordered_json& fresh) {
+  std::string line = "fresh set (" + std::to_string(fresh.value("samples", std::uint64_t{0})) + " draws the optimizer never saw): ";
+  if (!fresh.contains("lock_in")) return line + "flown, no lock_in column (fresh-samples.csv)";
+  const auto& l = fresh["lock_in"];
+  const auto& w = l["wilson_95"];
+  return line + "lock_in on " + std::to_string(l["samples"].get<std::uint64_t>()) + " (" + percent(l["probability"].get<double>()) +
+         ", 95 % Wilson " + g(100 * w[0].get<double>(), 3) + "-" + percent(w[1].get<double>()) + ")";
+}
+
+}  // namespace
+
 std::vector<std::string> answer_lines(const OptimizationSpec& spec, const std::optional<Record>& best,
-                                      const nlohmann::ordered_json* certificate) {
+                                      const nlohmann::ordered_json* certificate, const nlohmann::ordered_json* fresh) {
   std::vector<std::string> lines;
   if (!best) return {"no design: every evaluation failed (the messages are in history.csv)"};
   const OptimizerSettings& s = spec.settings;
@@ -43,7 +72,11 @@ std::vector<std::string> answer_lines(const OptimizationSpec& spec, const std::o
   const Term& objective = spec.terms[s.objective.metric];
   lines.push_back("objective: " + objective.column + " = " + with_unit(best->assessment.objective, objective.output) + ", " +
                   (s.objective.maximize ? "maximized" : "minimized"));
-  if (!spec.chance) return lines;
+  if (!spec.chance) {
+    if (!spec.settings.constraints.empty()) lines.push_back(constraint_line(spec, *best));
+    if (fresh != nullptr && !fresh->is_null()) lines.push_back(fresh_line(*fresh));
+    return lines;
+  }
   std::string fails;
   for (const Term& t : spec.terms) {
     if (!t.chance) continue;

@@ -22,8 +22,13 @@ namespace spinfin::studies {
 // The unit a column name ends in (_deg: deg, _m2: m^2, _N: N, _s: s, _hz: Hz, _m: m, ...), "" when none.
 std::string unit_of(const std::string& column);
 
-// `certificate`: best.json's "certificate" of a chance-constrained run, or null.
+// Without chance constraints, after the objective:
+//   constraints: min_lock_in_margin = 0.239 >= 0 (met), max_max_fin_normal_force_N = 154 N <= 200 N (met)
+//   fresh set (32 draws the optimizer never saw): lock_in on 3 (9.38 %, 95 % Wilson 3.24-24.2 %)
+// `certificate`: best.json's "certificate" of a chance-constrained run, or null; `fresh`: its
+// "fresh_samples" (the fresh-set check of the best design), or null.
 std::vector<std::string> answer_lines(const OptimizationSpec& spec, const std::optional<Record>& best,
-                                      const nlohmann::ordered_json* certificate);
+                                      const nlohmann::ordered_json* certificate,
+                                      const nlohmann::ordered_json* fresh = nullptr);
 
 }  // namespace spinfin::studies

@@ -92,7 +92,7 @@ OptimizeSummary run_optimization(const OptimizationSpec& spec, const OptimizeOpt
   summary.replayed = observer.replayed();
   const std::optional<Record> best = overall_best(spec, trace);
   if (best) summary.feasible = best->assessment.feasible, summary.best_objective = best->assessment.objective;
-  summary.answer = answer_lines(spec, best, nullptr);
+  summary.answer = answer_lines(spec, best, nullptr, fresh ? &fresh->summary : nullptr);
   summary.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return summary;
 }

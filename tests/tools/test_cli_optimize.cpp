@@ -57,6 +57,7 @@ TEST(CliOptimize, WritesHistoryBestAndTheResolvedInput) {
   EXPECT_THAT(r.err, HasSubstr("optimize: done, "));
   // Within the constraint tolerance (1e-6) of the disk: a hair below the optimum 0.0456748.
   EXPECT_THAT(r.err, HasSubstr("/best.json: best feasible design, objective 0.045674"));
+  EXPECT_THAT(r.err, HasSubstr("\nconstraints: disk = "));  // each constraint's value against its bound
   const std::string history = slurp(dir.path() / "out/history.csv");
   EXPECT_EQ(history.substr(0, history.find('\n')),
             "start,evaluation,x,y,objective,disk,line,max_violation,feasible,status,message");

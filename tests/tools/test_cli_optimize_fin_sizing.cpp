@@ -12,10 +12,12 @@
 //  - the same seed gives the same history.csv and best.json bytes on 1 and 2 threads, with the
 //    draws of each candidate spread over the threads by the study runner.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <sstream>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "tests/studies/study_test_support.hpp"
@@ -23,6 +25,8 @@
 
 namespace spinfin::test {
 namespace {
+
+using ::testing::HasSubstr;
 
 using nlohmann::json;
 
@@ -47,11 +51,14 @@ json grid_of(json opt) {
 }
 
 // `exit_code`: 0 with a feasible design, 1 without one (the answer is then no answer).
-void run_optimization(const TempDir& dir, const json& opt, const std::string& name, const std::string& threads,
-                      int exit_code = 0) {
+// Returns what it printed on stderr (the answer lines; the progress lines with `verbose` only).
+std::string run_optimization(const TempDir& dir, const json& opt, const std::string& name, const std::string& threads,
+                             int exit_code = 0, bool verbose = false) {
   write_text(dir.path() / (name + ".json"), opt.dump());
-  const CliResult r = run_cli("optimize " + (dir / (name + ".json")) + " --quiet --threads " + threads + " --out " + (dir / name));
-  ASSERT_EQ(r.exit_code, exit_code) << r.err;
+  const CliResult r = run_cli("optimize " + (dir / (name + ".json")) + (verbose ? "" : " --quiet") + " --threads " + threads +
+                              " --out " + (dir / name));
+  EXPECT_EQ(r.exit_code, exit_code) << r.err;
+  return r.err;
 }
 
 // history.csv as rows of column -> cell; the message (last column, possibly quoted) is left out.
@@ -76,7 +83,7 @@ TEST(CliOptimizeFinSizing, BeatsADenseGridWithFiveTimesFewerEvaluationsAndHoldsO
   TempDir dir("opt-fin-sizing");
   const json opt = fin_sizing();
   run_optimization(dir, grid_of(opt), "grid", "2");
-  run_optimization(dir, opt, "cobyla", "2");
+  const std::string answer = run_optimization(dir, opt, "cobyla", "2", 0, true);
 
   const auto grid = read_history(dir.path() / "grid/history.csv");
   const auto cobyla = read_history(dir.path() / "cobyla/history.csv");
@@ -117,6 +124,19 @@ TEST(CliOptimizeFinSizing, BeatsADenseGridWithFiveTimesFewerEvaluationsAndHoldsO
   EXPECT_LE(fresh["lock_in"]["probability"].get<double>(), upper) << fresh.dump();
   EXPECT_TRUE(fresh["lock_in_within_optimized_interval"].get<bool>());
   RecordProperty("fresh_lock_in_samples", fresh["lock_in"]["samples"].dump());
+
+  // The terminal ends with the answer in words and units, from best.json's numbers.
+  const auto g6 = [](double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", x);
+    return std::string(buf);
+  };
+  const json& c = best["best"]["constraints"];
+  EXPECT_THAT(answer, HasSubstr("\nconstraints: min_lock_in_margin = " + g6(c[0]["value"].get<double>()) +
+                                " >= 0 (met), max_max_fin_normal_force_N = " + g6(c[1]["value"].get<double>()) +
+                                " N <= 200 N (met)\n"));
+  EXPECT_THAT(answer, HasSubstr("\nfresh set (16 draws the optimizer never saw): lock_in on " +
+                                fresh["lock_in"]["samples"].dump() + " ("));
 }
 
 TEST(CliOptimizeFinSizing, SameBytesOnOneAndTwoThreads) {
