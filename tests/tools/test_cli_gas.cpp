@@ -1,6 +1,7 @@
 // Contract of `spinfin shock`, `spinfin expansion`, `spinfin cone` and of the command line as a
 // whole: documented JSON keys in order, values equal to the engine's and to published ones, no
 // NaN, usage errors on one line naming option and value, --help and --version.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -152,7 +153,44 @@ TEST(CliGas, MissingAndUnknownWordsAreUsageErrors) {
   expect_usage_error("shock --mach 2 --deflection 10 extra", "extra", "not expected");
   expect_usage_error("bogus --mach 2", "bogus", "unknown subcommand");
   expect_usage_error("--bogus", "--bogus", "unknown option");
-  expect_usage_error("", "subcommand", "required");
+}
+
+// `spinfin` alone is no error: it lists what it can do, the commands in the order of the work
+// (fly, study, optimize, plot ...) before the one-point models, one line each.
+TEST(CliGeneral, AloneItListsTheCommandsInWorkflowOrder) {
+  const CliResult r = run_cli("");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  std::size_t last = 0;
+  for (const char* sub : {"\n  fly ", "\n  study ", "\n  optimize ", "\n  plot ", "\n  report ", "\n  sample ",
+                          "\n  merge ", "\n  fins ", "\n  table ", "\n  crossflow ", "\n  body ", "\n  cone ",
+                          "\n  shock ", "\n  expansion ", "\n  atmosphere "}) {
+    const std::size_t at = r.out.find(sub);
+    ASSERT_NE(at, std::string::npos) << sub << " missing:\n" << r.out;
+    EXPECT_GT(at, last) << sub << " out of order:\n" << r.out;
+    last = at;
+    const std::size_t end = r.out.find('\n', at + 1);
+    EXPECT_LE(end - at, 200u) << sub << " takes more than one line:\n" << r.out;
+  }
+  EXPECT_EQ(r.out, run_cli("--help").out);
+}
+
+// Every command's help names paths FILE or DIR (never TEXT), and none carries a page of field
+// definitions (those are in docs/).
+TEST(CliGeneral, HelpTextsNamePathsAndStayShort) {
+  for (const char* sub : {"fly", "study", "optimize", "plot", "report", "sample", "merge", "fins", "table"}) {
+    const CliResult r = run_cli(std::string(sub) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << sub;
+    const std::string head = r.out.substr(0, r.out.find("Usage:"));
+    EXPECT_EQ(std::count(head.begin(), head.end(), '\n'), 1) << sub << ": the description is not one line:\n" << head;
+    for (const char* path : {"--out TEXT", "--vehicle TEXT", "--cache-dir TEXT", "--csv TEXT", "DIR TEXT", "FILE TEXT",
+                             "SCENARIO TEXT", "STUDY TEXT", "OPT TEXT"})
+      EXPECT_EQ(r.out.find(path), std::string::npos) << sub << ": " << path << "\n" << r.out;
+  }
+  EXPECT_NE(run_cli("fly --help").out.find("SCENARIO FILE REQUIRED"), std::string::npos);
+  EXPECT_NE(run_cli("study --help").out.find("--out DIR REQUIRED"), std::string::npos);
+  EXPECT_NE(run_cli("fins --help").out.find("--windward TEXT:{shock_expansion,wedge,conical}"), std::string::npos)
+      << "the choices are listed";
 }
 
 TEST(CliGeneral, HelpForEverySubcommandAndVersion) {

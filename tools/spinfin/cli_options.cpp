@@ -29,8 +29,24 @@ void add_sphere_cone(CLI::App* cmd, SphereConeArgs& a) {
   add_number(cmd, option::kBodyGamma, a.gamma);
 }
 
+CLI::Option* as_file(CLI::Option* o, bool must_exist) {
+  if (must_exist) {
+    CLI::Validator exists = CLI::ExistingFile;
+    o->check(exists.description(""));  // "FILE", not "TEXT:FILE"
+  }
+  return o->type_name("FILE");
+}
+
+CLI::Option* as_dir(CLI::Option* o, bool must_exist) {
+  if (must_exist) {
+    CLI::Validator exists = CLI::ExistingDirectory;
+    o->check(exists.description(""));
+  }
+  return o->type_name("DIR");
+}
+
 void add_fin_model(CLI::App* cmd, FinModelArgs& a) {
-  cmd->add_option("--vehicle", a.vehicle, "vehicle description JSON (configs/vehicles/README.md)")->required();
+  as_file(cmd->add_option("--vehicle", a.vehicle, "vehicle description (JSON, configs/vehicles/README.md)"))->required();
   add_choice(cmd, option::kWindward, a.windward);
   add_choice(cmd, option::kFinModelEntropy, a.entropy);
   cmd->add_option("--reynolds-per-m", a.reynolds_per_m,

@@ -36,6 +36,10 @@ CLI::Option* add_choice(CLI::App* cmd, const ChoiceOption& o, std::string& value
 // many evaluations (study, optimize).
 void add_worker_threads(CLI::App* cmd, int& threads);
 void add_quiet(CLI::App* cmd, bool& quiet);
+// The help's names for paths, the same in every command: FILE for a file, DIR for a folder. With
+// `must_exist` the path is checked (CLI11's ExistingFile / ExistingDirectory, named FILE / DIR).
+CLI::Option* as_file(CLI::Option* o, bool must_exist = false);
+CLI::Option* as_dir(CLI::Option* o, bool must_exist = false);
 
 namespace option {
 

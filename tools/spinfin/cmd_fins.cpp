@@ -119,34 +119,8 @@ void register_fins(CLI::App& app) {
   auto o = std::make_shared<FinsArgs>();
   CLI::App* cmd = app.add_subcommand(
       "fins",
-      "fin-set coefficients at one Mach, incidence and control cant (JSON).\n"
-      "  cl_cant, cl_phi1, cl_phi2: eq. 2 form Cl = cl_cant + cl_phi1 sin 2phi + cl_phi2 cos 2phi fitted\n"
-      "    (harmonic projection over " + std::to_string(fins::kRollSamples) + " roll orientations) to the whole fin set's rolling moment; for a\n"
-      "    pair cl_cant = Cl_delta * delta_c, for the four-fin set cl_phi* are eq. 9's differences.\n"
-      "  cl_delta_per_rad: Cl_delta = cl_cant / delta_c (central difference at delta_c = 0).\n"
-      "  cl_phi4, cl_phi4_cos: sin 4phi and cos 4phi amplitudes of Cl(phi), beyond eq. 2 (four fins at zero\n"
-      "    cant cancel the 2phi terms, not these).\n"
-      "  clp_per_rad: roll damping C_lp = dC_l/dp_hat, p_hat = p d / (2V), roll mean over the " + std::to_string(fins::kRollSamples) + " orientations\n"
-      "    (clp_at_roll_per_rad: at --roll); each fin's incidence gains p r / V_local (engine/fins/fin_load.hpp).\n"
-      "  cmq_per_rad: the fins' pitch damping Cmq = dC_m/dq_hat, q_hat = q d / (2V), about the mass centre, roll\n"
-      "    mean (cmq_at_roll_per_rad: at --roll, mean of the pitch and yaw planes); each fin's incidence gains\n"
-      "    q l / V_local, l its axial arm. The flights add it to the body's (spinfin body cmq_per_rad).\n"
-      "  cy_p_per_rad, cn_p_per_rad: the fins' Magnus side force dC_Y/dp_hat and yawing moment dC_n/dp_hat (axes\n"
-      "    of cn_yaw and forces.side, about the mass centre), roll mean (*_at_roll_per_rad: at --roll): the roll\n"
-      "    rate's incidence p r / V_local of clp_per_rad in the windward and leeward fins' different local flows.\n"
-      "    Zero at alpha 0; cn_p_per_rad > 0 opposes a locked-in spin's coning (docs/fins.md).\n"
-      "  cn_normal_p_per_rad, cm_p_per_rad: the in-plane part of the same roll-rate loads (normal force and\n"
-      "    pitching moment per p_hat, axes of forces.normal and cm_pitch); zero for uncanted fins.\n"
-      "  fins: each fin's area fraction, roll and axial arm (derived from a planform when given), local Mach\n"
-      "    at --roll and normal_force_ratio_3d, the planform's 3-D / 2-D linear-theory ratio there.\n"
-      "  fin_fourier: eq. 1 fit A0 + A1 cos psi + A2 cos 2psi + B1 sin psi + B2 sin 2psi of the normal\n"
-      "    force of the first movable fin (fin 0 if none is movable) at its cant, psi its surface angle.\n"
-      "  cl_total, cn_yaw, cm_pitch and forces: the N-fin sum at --roll. Non-rolling axes: cm_pitch is the\n"
-      "    pitching moment in the incidence plane (positive raises alpha), cn_yaw the yawing moment out of\n"
-      "    it (positive swings the nose to +e2 = x cross windward ray). Moments on q S d, forces on q S\n"
-      "    (S = pi Rb^2, d = 2 Rb). Sign conventions: engine/fins/fin_set.hpp.\n"
-      "  entropy_swallowed_fraction: share of the nose's entropy layer swallowed by the boundary layer\n"
-      "    at the fin station (1 sharp, 0 blunt; auto from --reynolds-per-m, engine/body/README.md).");
+      "fin-set roll, pitch and yaw coefficients, damping and each fin's load at one Mach, incidence and cant (JSON; "
+      "every field in docs/fins.md, \"What spinfin fins prints\")");
   add_fin_model(cmd, o->model);
   add_number(cmd, option::kFinMach, o->mach);
   add_number(cmd, option::kFinAlpha, o->alpha_deg);
@@ -231,17 +205,18 @@ void register_table(CLI::App& app) {
   auto o = std::make_shared<TableArgs>();
   CLI::App* cmd = app.add_subcommand(
       "table",
-      "build (or reuse) the vehicle's fin aerodynamic table and write it to --out (binary, see\n"
-      "  engine/fins/aero_table.hpp); prints a JSON summary. A file whose hash matches the vehicle,\n"
-      "  grid, model options and code version is reused, not rebuilt; any other existing file is\n"
-      "  refused unless --force. The file is replaced whole (temporary file + rename).\n"
-      "  Value lists: comma-separated values and/or ranges start:stop:step (stop included), e.g.\n"
+      "build (or reuse) a vehicle's fin aerodynamic table into --out FILE and print its JSON summary (docs/fins.md, "
+      "\"Aerodynamic table\")");
+  cmd->footer(
+      "A file whose hash matches the vehicle, grid, model options and code version is reused, not rebuilt; any other\n"
+      "existing file is refused unless --force. The file is replaced whole (temporary file + rename).\n"
+      "Value lists: comma-separated values and/or ranges start:stop:step (stop included), e.g.\n"
       "  --mach 2,3,4:10:2   --alpha 0:24:1   --cant -8:8:2 (degrees for alpha and cant).");
   add_fin_model(cmd, o->model);
-  cmd->add_option("--out", o->out, "table file to write or reuse (an existing file that is not a spinfin table is refused)")->required();
+  as_file(cmd->add_option("--out", o->out, "table file to write or reuse (an existing file that is not a spinfin table is refused)"))->required();
   cmd->add_flag("--force", o->force, "overwrite --out even when it is not a spinfin table (and --csv when it is not a fin-table CSV)");
-  cmd->add_option("--csv", o->csv, "also write every node as CSV (mach, alpha_deg, cant_deg, roll_deg, coefficients, status); "
-                                   "an existing file that is not such a CSV is refused unless --force");
+  as_file(cmd->add_option("--csv", o->csv, "also write every node as CSV (mach, alpha_deg, cant_deg, roll_deg, coefficients, status); "
+                                   "an existing file that is not such a CSV is refused unless --force"));
   cmd->add_option("--mach", o->mach, "Mach values (default 2,3,4,5,6,8,10,12)");
   cmd->add_option("--alpha", o->alpha, "total incidence values, deg (default 0:24:1)");
   cmd->add_option("--cant", o->cant, "control cant values of the movable fins, deg (default -8:8:2)");

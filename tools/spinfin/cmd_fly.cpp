@@ -26,6 +26,7 @@
 #include "studies/scenario/flight_scenario.hpp"
 #include "studies/scenario/unusual_inputs.hpp"
 #include "tools/spinfin/cli_common.hpp"
+#include "tools/spinfin/cli_options.hpp"
 
 namespace spinfin::cli {
 
@@ -76,11 +77,11 @@ std::string flight_answer_line(const nlohmann::ordered_json& s) {
 
 void register_fly(CLI::App& app) {
   auto o = std::make_shared<FlyOptions>();
-  CLI::App* cmd = app.add_subcommand("fly", "6-DOF trajectory of a scenario (CSV + summary JSON)");
-  cmd->add_option("scenario", o->scenario, "scenario JSON file")->required();
-  cmd->add_option("--out", o->out_dir, "output directory (created if missing)")->required();
-  cmd->add_option("--cache-dir", o->cache_dir,
-                  "fin and body aerodynamic table cache for table aerodynamics (default $XDG_CACHE_HOME/spinfin, else ~/.cache/spinfin)");
+  CLI::App* cmd = app.add_subcommand("fly", "one 6-DOF flight of a scenario: DIR/trajectory.csv, summary.json (lock-in, divergence, when and how validly decided)");
+  as_file(cmd->add_option("SCENARIO", o->scenario, "flight scenario (JSON, configs/scenarios/README.md)"))->required();
+  as_dir(cmd->add_option("--out", o->out_dir, "output folder (created if missing)"))->required();
+  as_dir(cmd->add_option("--cache-dir", o->cache_dir,
+                         "fin and body aerodynamic table cache for table aerodynamics (default $XDG_CACHE_HOME/spinfin, else ~/.cache/spinfin)"));
   cmd->add_flag("--no-cache", o->no_cache, "build the fin and body tables in memory only");
   cmd->add_flag("--force", o->force, "overwrite an --out folder that holds another scenario's flight (or other files)");
   cmd->add_option("--threads", o->threads,

@@ -28,11 +28,10 @@ struct OptimizeCliOptions {
 void register_optimize(CLI::App& app) {
   auto o = std::make_shared<OptimizeCliOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "optimize", "optimize a design with NLopt (JSON, see docs/optimize.md) into DIR/history.csv, best.json, "
-                  "best-vehicle.json, optimization.json; exit 1 when no design is feasible, or a chance-constrained "
-                  "design is not certified, or a worst-case design does not pass the box");
-  cmd->add_option("OPT", o->file, "optimization file (JSON)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--out", o->out_dir, "output folder (created; must be empty or hold this optimization with --resume)")
+      "optimize", "fin sizing with NLopt, chance constraints and a certificate: DIR/history.csv, best.json, "
+                  "best-vehicle.json (exit 1: no feasible, certified or box-passing design)");
+  as_file(cmd->add_option("OPT", o->file, "optimization (JSON, docs/optimize.md)"), true)->required();
+  as_dir(cmd->add_option("--out", o->out_dir, "output folder (created; must be empty or hold this optimization with --resume)"))
       ->required();
   add_worker_threads(cmd, o->threads);
   cmd->add_flag("--resume", o->resume,

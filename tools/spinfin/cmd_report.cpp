@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tools/spinfin/cli_common.hpp"
+#include "tools/spinfin/cli_options.hpp"
 
 namespace spinfin::cli {
 namespace {
@@ -44,7 +45,7 @@ void register_report(CLI::App& app) {
   auto out = std::make_shared<std::string>("results/paper");
   auto quick = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("report", "regenerate the paper's figures as PNG files");
-  cmd->add_option("--out", *out, "output folder (default results/paper)");
+  as_dir(cmd->add_option("--out", *out, "output folder (default results/paper)"));
   cmd->add_flag("--quick", *quick, "reduced resolution (fast; used by the tests)");
   cmd->callback([out, quick] {
     std::vector<std::string> args{"--spinfin", fs::canonical("/proc/self/exe").string(), "--out", *out};
@@ -66,10 +67,11 @@ void register_plot(CLI::App& app) {
       {"--color", "column that colours the picture: one series per value, a colour scale, or the heat map's value"},
       {"--facet", "column (or COL1,COL2) with one panel per value"}};
   auto values = std::make_shared<std::vector<std::string>>(columns.size());
-  CLI::App* cmd = app.add_subcommand("plot", "draw the natural picture of a study, optimization or flight folder");
-  cmd->add_option("DIR", *dir, "study, optimization or flight output folder")->required()->check(CLI::ExistingDirectory);
-  cmd->add_option("--out", *out, "image file (default DIR/plot.png; further figures FILE-<name>.png)");
-  for (std::size_t k = 0; k < columns.size(); ++k) cmd->add_option(columns[k].first, (*values)[k], columns[k].second);
+  CLI::App* cmd = app.add_subcommand("plot", "the picture that answers a study's, optimization's or flight's question: DIR/plot.png");
+  as_dir(cmd->add_option("DIR", *dir, "study, optimization or flight output folder"), true)->required();
+  as_file(cmd->add_option("--out", *out, "image file (default DIR/plot.png; further figures FILE-<name>.png)"));
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    cmd->add_option(columns[k].first, (*values)[k], columns[k].second)->type_name("COLUMN");
   cmd->callback([dir, out, values, columns] {
     std::vector<std::string> args{*dir};
     if (!out->empty()) args.insert(args.end(), {"--out", *out});

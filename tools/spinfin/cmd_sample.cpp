@@ -21,6 +21,7 @@
 #include "studies/scenario/scenario_flight.hpp"
 #include "studies/spec/json_file.hpp"
 #include "tools/spinfin/cli_common.hpp"
+#include "tools/spinfin/cli_options.hpp"
 
 namespace spinfin::cli {
 
@@ -57,10 +58,11 @@ void require_sample_folder(const std::filesystem::path& out, const nlohmann::jso
 void register_sample(CLI::App& app) {
   auto o = std::make_shared<SampleOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "sample", "one sample of a study folder again: OUT/sample.json (the resolved document); a trajectory study's sample is flown");
-  cmd->add_option("DIR", o->dir, "study output folder (holds study.json)")->required();
+      "sample", "one sample of a study folder again (e.g. its worst or most likely lock-in draw): the resolved "
+                "document, flown when it is a flight");
+  as_dir(cmd->add_option("DIR", o->dir, "study output folder (holds study.json)"))->required();
   cmd->add_option("--index", o->index, "the sample's index (results.csv `sample`, summary.csv `worst_sample`)")->required();
-  cmd->add_option("--out", o->out_dir, "output folder (created if missing)")->required();
+  as_dir(cmd->add_option("--out", o->out_dir, "output folder (created if missing)"))->required();
   cmd->add_flag("--force", o->force, "overwrite an --out folder that holds another sample (or other files)");
   cmd->callback([o] {
     const studies::Study study = studies::load_output_study(o->dir);

@@ -46,13 +46,14 @@ struct MergeOptions {
 void register_study(CLI::App& app) {
   auto o = std::make_shared<StudyOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "study", "run a trade study (JSON, see docs/studies.md) into DIR/results.csv and DIR/study.json");
-  cmd->add_option("STUDY", o->study_file, "study file (JSON)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--out", o->out_dir, "output folder (created; must be empty or hold this study with --resume)")
+      "study", "a trade study over grids or samples: DIR/results.csv, study.json, and summary.csv, sensitivity.csv "
+               "where the design has them");
+  as_file(cmd->add_option("STUDY", o->study_file, "study (JSON, docs/studies.md)"), true)->required();
+  as_dir(cmd->add_option("--out", o->out_dir, "output folder (created; must be empty or hold this study with --resume)"))
       ->required();
   add_worker_threads(cmd, o->threads);
   cmd->add_flag("--resume", o->resume, "continue the study already in --out (refused if the study changed)");
-  cmd->add_option("--shard", o->shard, "run only shard i of N (0-based, contiguous blocks), e.g. 3/64; join with `spinfin merge`");
+  cmd->add_option("--shard", o->shard, "run only shard i of N (0-based, contiguous blocks), e.g. 3/64; join with `spinfin merge`")->type_name("I/N");
   add_quiet(cmd, o->quiet);
   cmd->add_option("--cache-cap-mb", o->cache_cap_mb,
                   "memory cap of the tables shared by the samples, MiB (default 512; 0 = no cap): above it the least "
@@ -99,9 +100,9 @@ void register_study(CLI::App& app) {
 void register_merge(CLI::App& app) {
   auto o = std::make_shared<MergeOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "merge", "join the output folders of the shards of one study into the output of a single run");
-  cmd->add_option("DIRS", o->dirs, "shard output folders (every shard i/N exactly once)")->required()->check(CLI::ExistingDirectory);
-  cmd->add_option("--out", o->out_dir, "merged output folder")->required();
+      "merge", "join the shards of one study (`study --shard i/N`) into the output of a single run");
+  as_dir(cmd->add_option("DIRS", o->dirs, "shard output folders (every shard i/N exactly once)"), true)->required();
+  as_dir(cmd->add_option("--out", o->out_dir, "merged output folder"))->required();
   cmd->callback([o] {
     std::vector<std::filesystem::path> dirs(o->dirs.begin(), o->dirs.end());
     const auto s = studies::merge_outputs(dirs, o->out_dir);

@@ -32,14 +32,27 @@ bool runs_distributed(int argc, char** argv) {
 
 int run(int argc, char** argv) {
   using namespace spinfin::cli;
-  CLI::App app{"spinfin: aerodynamics and flight dynamics of spin-finned re-entry vehicles"};
+  CLI::App app{"spinfin: will this fin set lock into roll resonance? Aerodynamics and flight dynamics of spin-finned re-entry vehicles", "spinfin"};
   app.set_version_flag("--version", std::string("spinfin ") + spinfin::kVersion);
   app.require_subcommand(1);
-  for (Registration reg : {register_shock, register_expansion, register_cone, register_atmosphere,
-                           register_report, register_plot, register_crossflow, register_body,
-                           register_study, register_merge, register_optimize, register_fly, register_sample,
-                           register_fins, register_table})
+  app.footer("spinfin COMMAND --help for a command's options; README.md and docs/commands.md for the details.");
+  // Listed in the order of the work: fly, study, optimize, look at the answer; then the one-point
+  // models the flights are built from.
+  constexpr const char* kWorkflow = "Flights, studies, optimizations and their pictures";
+  constexpr const char* kOnePoint = "One-point aerodynamics, gas dynamics and atmosphere (JSON)";
+  for (Registration reg : {register_fly, register_study, register_optimize, register_plot, register_report,
+                           register_sample, register_merge})
     reg(app);
+  for (CLI::App* sub : app.get_subcommands({})) sub->group(kWorkflow);
+  for (Registration reg : {register_fins, register_table, register_crossflow, register_body, register_cone,
+                           register_shock, register_expansion, register_atmosphere})
+    reg(app);
+  for (CLI::App* sub : app.get_subcommands({}))
+    if (sub->get_group() != kWorkflow) sub->group(kOnePoint);
+  if (argc == 1) {  // `spinfin` alone: what it can do, not an error
+    std::cout << app.help();
+    return 0;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
