@@ -270,6 +270,39 @@ TEST_F(PlotFolder, NestedStudyDrawsTheProbabilityFromSummaryCsv) {
               {"shaded: P(x_above) between x_above_probability_low"});
 }
 
+// A nested study's P(lock-in) cell says, where some of its lock-ins were decided outside the
+// model, how many of its flights decided it in valid flow (summary.csv lock_in_decided_ok of
+// lock_in_decided_ok + lock_in_decided_not_ok); a cell decided wholly in valid flow says nothing
+// more. Read off the figure's texts (tools/report/figure_facts.py).
+TEST_F(PlotFolder, NestedCellsSayHowManyOutcomesWereDecidedInValidFlow) {
+  write_study(R"({"name": "nested-valid", "kind": "trajectory", "parameters": [
+      {"path": "vehicle.fin_count", "values": [2, 3]}, {"path": "initial.cant_deg", "values": [1, 8]}],
+    "design": {"type": "grid", "inner": {"type": "monte_carlo", "samples": 4, "seed": 1, "parameters": [
+      {"path": "vehicle.trim_angle_deg", "distribution": {"type": "uniform", "min": 0, "max": 1}}]}}})");
+  std::string rows = "sample,outer_sample,inner_sample,fin_count,cant_deg,trim_angle_deg,lock_in,lock_in_status,status,message\n";
+  for (int k = 0; k < 16; ++k)
+    rows += std::to_string(k) + "," + std::to_string(k / 4) + "," + std::to_string(k % 4) + "," + (k < 8 ? "2" : "3") + "," +
+            (k % 8 < 4 ? "1" : "8") + ",0.5," + (k % 8 < 4 ? "true" : "false") + "," + (k == 1 ? "vacuum_limit" : "ok") +
+            ",ok,\n";
+  write("results.csv", rows);
+  write("summary.csv",
+        "outer_sample,fin_count,cant_deg,inner_samples,lock_in_count,lock_in_decided_ok,lock_in_decided_not_ok,"
+        "lock_in_probability,lock_in_probability_low,lock_in_probability_high\n"
+        "0,2,1,4,4,3,1,1,0.51,1\n1,2,8,4,0,4,0,0,0,0.49\n2,3,1,4,4,4,0,1,0.51,1\n3,3,8,4,0,4,0,0,0,0.49\n");
+  const CliResult r = run_command("/usr/bin/python3 " + source_path("tools/report/figure_facts.py") + " " + dir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto texts = nlohmann::json::parse(r.out)[0]["panels"][0]["texts"];
+  ASSERT_EQ(texts.size(), 4u) << r.out;
+  std::size_t with_validity = 0;
+  for (const auto& t : texts) {
+    const std::string text = t.get<std::string>();
+    if (text.find("valid") == std::string::npos) continue;
+    ++with_validity;
+    EXPECT_EQ(text, "1.00\n[0.51, 1.00]\n3 of 4 valid");
+  }
+  EXPECT_EQ(with_validity, 1u) << r.out;
+}
+
 TEST_F(PlotFolder, MonteCarloOutcomeFractionCarriesItsWilsonInterval) {
   write_study(R"({"name": "mc-mini", "kind": "trajectory", "design": {"type": "monte_carlo", "samples": 40, "seed": 1},
     "parameters": [{"path": "vehicle.trim_angle_deg", "distribution": {"type": "uniform", "min": 0, "max": 1}}],

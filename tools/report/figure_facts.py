@@ -16,6 +16,7 @@ def panel_facts(ax):
     facts = {"xticks": [t.get_text() for t in ax.get_xticklabels()],
              "yticks": [t.get_text() for t in ax.get_yticklabels()],
              "title": ax.get_title(),
+             "texts": [t.get_text() for t in ax.texts],
              # each labelled series (legend entries): its points
              "series": {line.get_label(): [[float(v) for v in line.get_xdata()], [float(v) for v in line.get_ydata()]]
                         for line in ax.get_lines() if not line.get_label().startswith("_")}}

@@ -215,7 +215,7 @@ def heat_figure(plt, study, x, y, output, facets, held, notes, fraction=False, b
                                             hatch="xxx", edgecolor="0.3", linewidth=0))
         if fraction and (bands or most > 1) and len(xs) * len(ys) <= 64:
             write_cell_values(ax, study, x, y, xs, ys, z, where, bands, small=len(combos) > 1,
-                              counted=counted if counts else None)
+                              counted=counted if counts else None, output=output)
         finite_z = z[np.isfinite(z)]
         if ratio_output(output) and min(len(xs), len(ys)) >= 2 and finite_z.size and \
                 finite_z.min() < 1.0 < finite_z.max():  # where the induced roll equals the cant roll
@@ -255,15 +255,21 @@ def fraction_label(column, rows_per_cell):
     return f"fraction of rows with {column} true" if rows_per_cell > 1 else f"{column} (1 = true)"
 
 
-def write_cell_values(ax, study, x, y, xs, ys, z, where, bands, small, counted=None):
-    """Each cell's fraction in it; with `bands` (summary.csv) its 95% interval below, with
-    `counted` (rows per cell) "k of n"."""
+def write_cell_values(ax, study, x, y, xs, ys, z, where, bands, small, counted=None, output=None):
+    """Each cell's fraction in it; with `bands` (summary.csv) its 95% interval below and, where
+    some of the cell's outcomes were decided outside the model, how many of them were decided in
+    valid flow (X_decided_ok of X_decided_ok + X_decided_not_ok); with `counted` (rows per cell)
+    "k of n"."""
     t = study.table
-    interval = {}
+    interval, valid = {}, {}
+    base = output[:-len("_probability")] if output and output.endswith("_probability") else None
+    ok_column, not_column = (f"{base}_decided_ok", f"{base}_decided_not_ok") if base else (None, None)
     if bands:
         low, high = bands
         for i in rows_where(study, where):
             interval[(t.num[x][i], t.num[y][i])] = (t.num[low][i], t.num[high][i])
+            if ok_column in t.num and not_column in t.num and t.num[not_column][i] > 0:
+                valid[(t.num[x][i], t.num[y][i])] = (t.num[ok_column][i], t.num[ok_column][i] + t.num[not_column][i])
     for j, yv in enumerate(ys):
         for i, xv in enumerate(xs):
             if math.isnan(z[j, i]):
@@ -272,6 +278,8 @@ def write_cell_values(ax, study, x, y, xs, ys, z, where, bands, small, counted=N
             lo, hi = interval.get((xv, yv), (math.nan, math.nan))
             if not math.isnan(lo):
                 text += f"\n[{lo:.2f}, {hi:.2f}]"
+                if (xv, yv) in valid:
+                    text += "\n{:g} of {:g} valid".format(*valid[(xv, yv)])
             elif counted is not None:
                 n = int(counted[j, i])
                 text += f"\n{round(z[j, i] * n)} of {n}"
