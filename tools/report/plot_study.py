@@ -195,7 +195,6 @@ def save(fig, path, title, text):
     # The caption also goes into the PNG's text chunk (Description), where tests and tools read it.
     save_figure(fig, path, dpi=110, bbox_inches="tight", pad_inches=0.15, metadata=image_metadata(path, title, text))
     plt.close(fig)
-    print(path, flush=True)
 
 
 def main(argv):
@@ -251,15 +250,49 @@ def main(argv):
     return 0
 
 
+_JOB = None  # the figure job of save_all, inherited by its forked workers
+
+
+def _draw_and_save(k):
+    return _JOB(k)
+
+
+def usable_cores():
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:
+        return os.cpu_count() or 1
+
+
 def save_all(args, title, figures, caption_of):
-    """Draws and saves each figure in turn, one progress line per figure on stderr."""
+    """Draws and saves the figures, on as many cores as there are (up to 4 forked workers: each
+    figure is drawn whole by one of them, so the files are those of a sequential run), printing
+    each file on stdout and a progress line on stderr in the figures' order."""
+    global _JOB
     paths = output_paths(args.folder, args.out, [n for n, _, _ in figures])
     for path in paths:  # a link or an unwritable folder is refused before anything is drawn
         check_writable(path)
-    for k, ((name, draw, notes), path) in enumerate(zip(figures, paths)):
-        fig = draw()
-        save(fig, path, title, caption_of(notes))
-        print(f"spinfin plot: figure {k + 1} of {len(figures)}: {path}", file=sys.stderr, flush=True)
+
+    def job(k):
+        _, draw, notes = figures[k]
+        save(draw(), paths[k], title, caption_of(notes))
+        return paths[k]
+
+    _JOB = job
+    workers = min(len(figures), usable_cores(), 4)
+    if workers > 1:
+        import multiprocessing
+        with multiprocessing.get_context("fork").Pool(workers) as pool:
+            done = pool.imap(_draw_and_save, range(len(figures)))
+            report(done, len(figures))
+    else:
+        report(map(job, range(len(figures))), len(figures))
+
+
+def report(done, count):
+    for k, path in enumerate(done):
+        print(path, flush=True)
+        print(f"spinfin plot: figure {k + 1} of {count}: {path}", file=sys.stderr, flush=True)
 
 
 if __name__ == "__main__":
