@@ -7,6 +7,7 @@
 #include "studies/aggregate/likely_draw.hpp"
 #include "studies/aggregate/outcome_trust.hpp"
 #include "studies/design/design.hpp"
+#include "studies/optimize/optimization_folder.hpp"
 #include "studies/optimize/optimization_parts.hpp"
 #include "studies/output/csv.hpp"
 #include "studies/run/runner.hpp"
@@ -204,6 +205,24 @@ std::vector<std::pair<std::string, std::string>> best_design_files(const Optimiz
   return files;
 }
 
+Json draw_json(const Study& set, const std::vector<nlohmann::json>& values) {
+  Json sample = Json::object();
+  for (std::size_t p = 0; p < values.size(); ++p) sample[set.parameters[p].column] = Json::parse(values[p].dump());
+  return sample;
+}
+
+std::vector<std::pair<std::string, std::string>> staged_run_files(const OptimizationSpec& spec, const HistoryLayout& layout,
+                                                                  const std::vector<std::vector<Record>>& per_start,
+                                                                  const Json& best, const Json& record,
+                                                                  const OptimizationTrace& trace, bool feasible) {
+  std::vector<std::pair<std::string, std::string>> files = {{kHistoryFile, history_text(layout, per_start)},
+                                                            {kBestFile, best.dump(2) + "\n"},
+                                                            {kOptimizationFile, record.dump(2) + "\n"}};
+  if (feasible)
+    for (auto& f : best_design_files(spec, trace)) files.push_back(std::move(f));
+  return files;
+}
+
 Json optimization_record(const OptimizationSpec& spec, const std::vector<std::string>& columns, const OptimizationTrace* trace) {
   const OptimizerSettings& s = spec.settings;
   Json r;
@@ -232,12 +251,7 @@ Json optimization_record(const OptimizationSpec& spec, const std::vector<std::st
     // The frozen draws themselves, one object per sample (the same for every candidate).
     r["samples"] = Json::array();
     const Design design(*spec.samples);
-    for (std::uint64_t i = 0; i < design.size(); ++i) {
-      const auto values = design.sample(i);
-      Json sample = Json::object();
-      for (std::size_t p = 0; p < values.size(); ++p) sample[spec.samples->parameters[p].column] = Json::parse(values[p].dump());
-      r["samples"].push_back(std::move(sample));
-    }
+    for (std::uint64_t i = 0; i < design.size(); ++i) r["samples"].push_back(draw_json(*spec.samples, design.sample(i)));
   }
   r["optimization"] = Json::parse(spec.resolved.dump());
   return r;

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "studies/optimize/history.hpp"
 #include "studies/optimize/multistart.hpp"
 #include "studies/optimize/study_problem.hpp"
 
@@ -27,6 +28,17 @@ struct FreshCheck {
 };
 std::optional<FreshCheck> fresh_check(const OptimizationSpec& spec, const OptimizationTrace& trace, int threads,
                                       const BatchRunner& batches = {});
+
+// One draw of the sample set as optimization.json records it: {column: value} per parameter.
+nlohmann::ordered_json draw_json(const Study& set, const std::vector<nlohmann::json>& values);
+
+// The files a run in stages (chance constraints, worst case) writes at its end: history.csv,
+// best.json, optimization.json and, with a feasible design, best-vehicle.json / best-scenario.json.
+std::vector<std::pair<std::string, std::string>> staged_run_files(const OptimizationSpec& spec, const HistoryLayout& layout,
+                                                                  const std::vector<std::vector<Record>>& per_start,
+                                                                  const nlohmann::ordered_json& best,
+                                                                  const nlohmann::ordered_json& record,
+                                                                  const OptimizationTrace& trace, bool feasible);
 
 // best.json; with `fresh`, its "fresh_samples" and whether the fresh set's lock-in probability
 // lies within the Wilson interval of the optimized set's.

@@ -177,16 +177,11 @@ OptimizeSummary run_chance_optimization(const OptimizationSpec& spec, const Opti
   record["samples"] = Json::array();
   const ChanceStage& draws = *final_stage.draws;
   for (std::size_t i = 0; i < draws.draws.values.size(); ++i) {
-    Json sample = Json::object();
-    for (std::size_t p = 0; p < draws.draws.values[i].size(); ++p) sample[spec.samples->parameters[p].column] = Json::parse(draws.draws.values[i][p].dump());
+    Json sample = draw_json(*spec.samples, draws.draws.values[i]);
     sample["weight"] = draws.draws.weights[i];
     record["samples"].push_back(std::move(sample));
   }
-  std::vector<std::pair<std::string, std::string>> files = {{kHistoryFile, history_text(layout, observer.per_start())},
-                                                            {kBestFile, best.dump(2) + "\n"},
-                                                            {kOptimizationFile, record.dump(2) + "\n"}};
-  if (feasible)
-    for (auto& f : best_design_files(spec, trace)) files.push_back(std::move(f));
+  auto files = staged_run_files(spec, layout, observer.per_start(), best, record, trace, feasible);
   if (!attempts.empty()) files.emplace_back(kCertificateSamplesFile, attempts.back().csv);
   if (const auto fresh = fresh_check(spec, trace, options.threads, options.batches)) files.emplace_back(kFreshSamplesFile, fresh->csv);
   folder.write_together(files);

@@ -2,6 +2,7 @@
 
 #include "studies/optimize/answer_text.hpp"
 #include "studies/optimize/best_design.hpp"
+#include "studies/optimize/evaluation_tally.hpp"
 #include "studies/optimize/optimization_folder.hpp"
 #include "studies/optimize/run_chance.hpp"
 #include "studies/optimize/run_tradeoff.hpp"
@@ -21,37 +22,22 @@ class RunObserver final : public OptimizationObserver {
  public:
   RunObserver(const OptimizationSpec& spec, const OptimizationFolder& folder, const EvaluationCache& earlier,
               OptimizeProgress& progress)
-      : spec_(spec), folder_(folder), earlier_(earlier), progress_(progress),
-        per_start_(spec.settings.cases * spec.settings.multistart.starts), last_snapshot_(Clock::now()) {}
+      : spec_(spec), earlier_(earlier), per_start_(spec.settings.cases * spec.settings.multistart.starts),
+        tally_(folder, progress, spec.settings.objective.maximize) {}
 
   void evaluated(const Record& r, bool from_cache) override {
     per_start_[r.case_index * spec_.settings.multistart.starts + r.start].push_back(r);
-    ++done_;
-    replayed_ += from_cache && earlier_.find(evaluation_key(r.case_index, spec_.sample_seed(), r.x)) ? 1 : 0;
-    if (r.assessment.feasible) {
-      const double f = r.assessment.objective;
-      if (!best_ || (spec_.settings.objective.maximize ? f > *best_ : f < *best_)) best_ = f;
-    }
-    progress_.update(done_, replayed_, best_);
-    // A crash loses at most about a second of evaluations (--resume recomputes them).
-    if (Clock::now() - last_snapshot_ >= std::chrono::seconds(1)) {
-      folder_.write_history(per_start_);
-      last_snapshot_ = Clock::now();
-    }
+    tally_.count(r, from_cache && earlier_.find(evaluation_key(r.case_index, spec_.sample_seed(), r.x)), per_start_);
   }
-  std::uint64_t done() const { return done_; }
-  std::uint64_t replayed() const { return replayed_; }
-  std::optional<double> best() const { return best_; }
+  std::uint64_t done() const { return tally_.done(); }
+  std::uint64_t replayed() const { return tally_.replayed(); }
+  std::optional<double> best() const { return tally_.best(); }
 
  private:
   const OptimizationSpec& spec_;
-  const OptimizationFolder& folder_;
   const EvaluationCache& earlier_;  // the evaluations of the run --resume continues
-  OptimizeProgress& progress_;
   std::vector<std::vector<Record>> per_start_;
-  Clock::time_point last_snapshot_;
-  std::uint64_t done_ = 0, replayed_ = 0;
-  std::optional<double> best_;
+  EvaluationTally tally_;
 };
 
 }  // namespace

@@ -141,17 +141,8 @@ OptimizeSummary run_worst_case_optimization(const OptimizationSpec& spec, const 
   record["complete"] = true;
   record["rounds"] = rounds;
   record["samples"] = Json::array();
-  for (const auto& v : scenarios.values) {
-    Json sample = Json::object();
-    for (std::size_t p = 0; p < v.size(); ++p) sample[spec.samples->parameters[p].column] = Json::parse(v[p].dump());
-    record["samples"].push_back(std::move(sample));
-  }
-  std::vector<std::pair<std::string, std::string>> files = {{kHistoryFile, history_text(layout, observer.per_start())},
-                                                            {kBestFile, bestj.dump(2) + "\n"},
-                                                            {kOptimizationFile, record.dump(2) + "\n"}};
-  if (feasible)
-    for (auto& f : best_design_files(spec, trace)) files.push_back(std::move(f));
-  folder.write_together(files);
+  for (const auto& v : scenarios.values) record["samples"].push_back(draw_json(*spec.samples, v));
+  folder.write_together(staged_run_files(spec, layout, observer.per_start(), bestj, record, trace, feasible));
 
   OptimizeSummary summary;
   summary.evaluations = observer.done();
