@@ -144,7 +144,8 @@ RunSummary run_samples(const Study& study, const Design& design, SharedCache& ca
         tbb::make_filter<void, Chunk>(tbb::filter_mode::serial_in_order,
                                       [&](tbb::flow_control& fc) {
                                         Chunk c;
-                                        if (next >= end || stopping.load(std::memory_order_relaxed)) {
+                                        if (next >= end || stopping.load(std::memory_order_relaxed) ||
+                                            (options.cancel && options.cancel->load(std::memory_order_relaxed))) {
                                           fc.stop();
                                           return c;
                                         }
@@ -175,6 +176,9 @@ RunSummary run_samples(const Study& study, const Design& design, SharedCache& ca
             }));
   });
   if (write_error) std::rethrow_exception(write_error);
+  if (done < end - first)  // only a cancel stops the input stage early without a write error
+    throw Interrupted("interrupted after " + std::to_string(done) + " of " + std::to_string(end - first) +
+                      " rows; the rows written are kept, run again with resume to continue");
   summary.evaluated = done;
   summary.cache = cache.stats();
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -11,10 +11,12 @@
 // sample-index order as soon as their prefix is complete and at most a few chunks per thread are
 // in memory (memory flat in study size). An exception or a non-ok status of one evaluation is
 // captured in its row and never stops the study.
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,6 +43,16 @@ struct RunOptions {
   // Cap of the shared cache of built inputs (tables); least recently used ones are dropped above
   // it and rebuilt when needed again (shared_cache.hpp). 0: no cap.
   std::size_t cache_byte_cap = kDefaultCacheByteCap;
+  // Set (from any thread) to stop early: no new chunk is started, the chunks in flight are
+  // written, and run_samples / run_study throw Interrupted. The rows written stay a valid prefix
+  // of results.csv, so a run with resume continues from there (the Python module's Ctrl-C).
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+// A run stopped through RunOptions::cancel before its last row.
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 struct RunSummary {

@@ -93,6 +93,45 @@ TEST(StudiesRunner, ResumeCountsTheFailuresOfTheEarlierRunToo) {
   EXPECT_EQ(complete.not_ok, 100u);
 }
 
+// The cancel hook (the Python module's Ctrl-C): set from the progress sink after the first
+// rows, the run stops early with Interrupted, results.csv is a prefix of the complete run's, and
+// a resume gives the uninterrupted run's bytes.
+TEST(StudiesRunner, CancelStopsWithAPrefixThatResumesToTheSameBytes) {
+  const Study s = sleep_study(2000, 100.0);
+  test::TempDir dir("runner-cancel");
+  RunOptions whole;
+  whole.out_dir = dir.path() / "whole";
+  whole.threads = 2;
+  NullProgress quiet;
+  run_study(s, whole, quiet);
+  const std::string expected = test::slurp(whole.out_dir / "results.csv");
+
+  std::atomic<bool> cancel{false};
+  struct CancelAfterFirstRows final : ProgressSink {
+    std::atomic<bool>& flag;
+    explicit CancelAfterFirstRows(std::atomic<bool>& f) : flag(f) {}
+    void update(std::uint64_t done, std::uint64_t) override {
+      if (done > 0) flag.store(true);
+    }
+  } canceller(cancel);
+  RunOptions cut = whole;
+  cut.out_dir = dir.path() / "cut";
+  cut.chunk = 10;  // many chunks, so the cancel lands well before the end
+  cut.cancel = &cancel;
+  EXPECT_THROW(run_study(s, cut, canceller), Interrupted);
+  const std::string prefix = test::slurp(cut.out_dir / "results.csv");
+  ASSERT_LT(prefix.size(), expected.size());
+  ASSERT_GT(prefix.size(), expected.find('\n') + 1);  // rows beyond the header were kept
+  EXPECT_EQ(expected.substr(0, prefix.size()), prefix);
+  EXPECT_EQ(prefix.back(), '\n');  // whole lines only
+
+  cut.cancel = nullptr;
+  cut.resume = true;
+  const RunSummary resumed = run_study(s, cut, quiet);
+  EXPECT_GT(resumed.resumed, 0u);
+  EXPECT_EQ(test::slurp(cut.out_dir / "results.csv"), expected);
+}
+
 TEST(StudiesRunner, CsvFieldHonoursQuotes) {
   EXPECT_EQ(csv_field("3,a,\"x, \"\"y\"\"\",ok,", 2), "\"x, \"\"y\"\"\"");
   EXPECT_EQ(csv_field("3,a,\"x, y\",ok,", 3), "ok");
