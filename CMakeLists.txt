@@ -14,6 +14,7 @@ option(SPINFIN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitize
 option(SPINFIN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SPINFIN_MPI "Build the MPI plugin: `mpirun -n R spinfin study ...` (needs Open MPI; docs/studies.md)" OFF)
 option(SPINFIN_BUILD_BENCH "Build the spinfin_bench Google Benchmark executable" ON)
+option(SPINFIN_PYTHON "Build the Python module spinfin into build/python when pybind11 and Python 3 are found (tools/python/)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
@@ -40,6 +41,20 @@ target_include_directories(spinfin_options INTERFACE ${PROJECT_SOURCE_DIR})
 
 configure_file(engine/core/version.hpp.in ${PROJECT_BINARY_DIR}/generated/spinfin/version.hpp @ONLY)
 target_include_directories(spinfin_options INTERFACE ${PROJECT_BINARY_DIR}/generated)
+
+# The Python module (tools/python/): not under the sanitizers, an ASan library cannot load into a
+# plain python. Its libraries must be position-independent to link into the extension.
+set(SPINFIN_PYTHON_MODULE OFF)
+if(SPINFIN_PYTHON AND NOT SPINFIN_SANITIZE)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)  # the system Python (numpy, pandas, matplotlib), not a user's pyenv
+  endif()
+  find_package(Python3 QUIET COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(SPINFIN_PYTHON_MODULE ON)
+  endif()
+endif()
 
 add_subdirectory(engine)
 add_subdirectory(studies)

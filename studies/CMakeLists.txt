@@ -17,3 +17,7 @@ endif()
 if(SPINFIN_SANITIZE AND SPINFIN_STUDIES_SOURCES)
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/scenario/flight_output.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()
+if(SPINFIN_PYTHON_MODULE AND SPINFIN_STUDIES_SOURCES)  # linked into the Python extension too (tools/python/)
+  set_target_properties(spinfin_studies PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(spinfin_studies PRIVATE -fno-semantic-interposition)  # -fPIC as fast as the executables' code
+endif()

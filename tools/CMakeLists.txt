@@ -1,12 +1,18 @@
-# The command line (thin main + one file per subcommand) and the benchmark executable.
+# The command line (thin main + one file per subcommand) and the benchmark executable. The
+# subcommands are a library: the Python module (tools/python/) runs the same ones in process.
 file(GLOB SPINFIN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/spinfin/*.cpp)
-add_executable(spinfin ${SPINFIN_CLI_SOURCES})
-target_link_libraries(spinfin PRIVATE spinfin_studies spinfin_engine nlohmann_json::nlohmann_json)
+list(FILTER SPINFIN_CLI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+add_library(spinfin_commands STATIC ${SPINFIN_CLI_SOURCES})
+target_link_libraries(spinfin_commands PUBLIC spinfin_studies spinfin_engine nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 if(TARGET CLI11::CLI11)
-  target_link_libraries(spinfin PRIVATE CLI11::CLI11)
+  target_link_libraries(spinfin_commands PUBLIC CLI11::CLI11)
 endif()
+if(SPINFIN_PYTHON_MODULE)
+  set_target_properties(spinfin_commands PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
+add_executable(spinfin spinfin/main.cpp)
+target_link_libraries(spinfin PRIVATE spinfin_commands)
 set_target_properties(spinfin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(spinfin PRIVATE ${CMAKE_DL_LIBS})  # the MPI plugin is loaded only under mpirun
 # The optional MPI plugin (issue 16): the only part that links MPI, loaded by tools/spinfin/mpi_world.cpp.
 if(SPINFIN_MPI)
   set(MPI_CXX_SKIP_MPICXX ON)  # the C API only (the C++ bindings are deprecated)
@@ -17,7 +23,7 @@ if(SPINFIN_MPI)
   add_dependencies(spinfin spinfin_mpi)
 endif()
 # report/plot scripts are found in the source tree (or under $SPINFIN_HOME).
-target_compile_definitions(spinfin PRIVATE SPINFIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(spinfin_commands PRIVATE SPINFIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(SPINFIN_BUILD_BENCH)
   find_package(benchmark REQUIRED)
@@ -48,3 +54,7 @@ add_executable(spinfin_integrators integrators/main.cpp)
 target_link_libraries(spinfin_integrators PRIVATE spinfin_studies spinfin_engine)
 set_target_properties(spinfin_integrators PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(spinfin_integrators PRIVATE SPINFIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(SPINFIN_PYTHON_MODULE)  # the Python package spinfin, into build/python (tools/python/README.md)
+  add_subdirectory(python)
+endif()

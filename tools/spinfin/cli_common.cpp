@@ -55,7 +55,23 @@ std::string first_non_finite(const nlohmann::ordered_json& j, const std::string&
       if (auto p = first_non_finite(j[i], at + "/" + std::to_string(i)); !p.empty()) return p;
   return "";
 }
+
+JsonSink g_json_sink = nullptr;
+void* g_json_sink_context = nullptr;
+
+void emit_json(const nlohmann::ordered_json& j) {
+  if (g_json_sink) {
+    g_json_sink(j, g_json_sink_context);
+    return;
+  }
+  std::cout << j.dump(2) << '\n';
+}
 }  // namespace
+
+void set_json_sink(JsonSink sink, void* context) {
+  g_json_sink = sink;
+  g_json_sink_context = context;
+}
 
 void print_json(const nlohmann::ordered_json& j) {
   // The last guard of every one-point command: a number that is not finite under status ok
@@ -66,11 +82,26 @@ void print_json(const nlohmann::ordered_json& j) {
       flagged["status"] = "error";
       flagged["message"] = "non-finite value at " + where + " with status ok: a numerical failure inside the "
                            "model's range (please report the command)";
-      std::cout << flagged.dump(2) << '\n';
+      emit_json(flagged);
       return;
     }
   }
-  std::cout << j.dump(2) << '\n';
+  emit_json(j);
+}
+
+std::string error_line(const std::string& message) {
+  constexpr std::size_t kMaxErrorLine = 1000;
+  std::string line = message.substr(0, kMaxErrorLine + 1);
+  for (char& c : line)
+    if (c == '\n' || c == '\r') c = ' ';
+  if (message.size() > kMaxErrorLine) {
+    line = line.substr(0, kMaxErrorLine);
+    line += "... (";
+    line += std::to_string(message.size() - kMaxErrorLine);
+    line += " more characters)";
+  }
+  while (!line.empty() && line.back() == ' ') line.pop_back();
+  return line;
 }
 
 }  // namespace spinfin::cli

@@ -41,6 +41,15 @@ nlohmann::ordered_json number_or_null(double x);
 // under "status": "ok" turns the status into "error" with a "message" naming its pointer.
 void print_json(const nlohmann::ordered_json& j);
 
+// Where print_json sends the document instead of stdout while set (the Python module takes the
+// one-point commands' results this way); null: stdout. Not thread-safe: one command at a time.
+using JsonSink = void (*)(const nlohmann::ordered_json& j, void* context);
+void set_json_sink(JsonSink sink, void* context);
+
+// An error message as the command line prints it after "spinfin: error: ": one line (newlines
+// become spaces), at most 1000 characters however long the offending input was.
+std::string error_line(const std::string& message);
+
 // Each subcommand registers itself; `run` holds what happens when it was chosen.
 using Registration = void (*)(CLI::App& app);
 void register_shock(CLI::App& app);

@@ -26,17 +26,13 @@
 #include "studies/scenario/flight_scenario.hpp"
 #include "studies/scenario/unusual_inputs.hpp"
 #include "tools/spinfin/cli_common.hpp"
+#include "tools/spinfin/fly_run.hpp"
 
 namespace spinfin::cli {
 
 namespace {
-struct FlyOptions {
+struct FlyOptions : FlyRun {
   std::string scenario;
-  std::string out_dir;
-  std::string cache_dir;  // empty: default_cache_dir()
-  bool no_cache = false;
-  bool force = false;
-  int threads = 0;
 };
 using Clock = std::chrono::steady_clock;
 // The user's cache, not a folder of whatever directory fly runs in: $XDG_CACHE_HOME/spinfin, else
@@ -49,9 +45,12 @@ std::string default_cache_dir() {
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
+}  // namespace
+
 // The flight's answer in words on stderr after its summary JSON (issue 29): "spinfin fly: locks
 // in at 4.28 s (decided in valid flow; margin -0.589), alpha diverges at 4.82 s; peak alpha 8.86
 // deg at 35.00 s; final spin 1.04 Hz; status ok".
+
 std::string flight_answer_line(const nlohmann::ordered_json& s) {
   const auto number = [&](const char* key, const char* format) {
     if (!s.contains(key) || !s[key].is_number()) return std::string("?");
@@ -72,7 +71,49 @@ std::string flight_answer_line(const nlohmann::ordered_json& s) {
   line += "; final spin " + number("final_spin_hz", "%.3g") + " Hz; status " + s.value("status", std::string("?"));
   return line;
 }
-}  // namespace
+
+nlohmann::ordered_json fly_scenario(const studies::FlightScenario& s, const FlyRun& o) {
+  if (!o.quiet)
+    for (const std::string& w : studies::unusual_scenario_inputs(s))  // legal, but far from the checked cases
+      std::fprintf(stderr, "spinfin fly: warning: %s\n", w.c_str());
+  // The output folder before the flight, so a bad or busy --out costs nothing; held to the end.
+  const std::filesystem::path dir(o.out_dir);
+  const studies::OutputLock lock = studies::OutputLock::folder(dir);
+  if (!o.force) studies::require_flight_folder(dir, s);
+  const auto atmosphere = studies::make_atmosphere(s.atmosphere);
+  const auto t0 = Clock::now();
+  const auto aero = studies::make_aero(s, o.no_cache ? "" : (o.cache_dir.empty() ? default_cache_dir() : o.cache_dir), o.threads);
+  if (const auto* t = dynamic_cast<const vehicle::TableAero*>(aero.get()); t && !o.quiet) {
+    auto origin = [](const vehicle::TableFile& f) {
+      return f.path.empty() ? std::string("in memory") : (f.reused ? "reused " : "built, saved ") + f.path;
+    };
+    std::fprintf(stderr, "spinfin fly: tables ready in %.2f s (body table %s; fin table %s)\n", seconds_since(t0),
+                 origin(t->body_table_file()).c_str(), origin(t->fin_table_file()).c_str());
+  }
+  const auto t1 = Clock::now();
+  double last = 0.0;
+  const double t_end = s.config.stop.max_time_s;
+  // trajectory.csv is formatted and written by the arena's other threads while the flight runs
+  // (FlightOutputStream: the same bytes on any thread count); both files replace the folder's
+  // together at the end.
+  flight::FlightResult r;
+  nlohmann::ordered_json summary;
+  tbb::task_arena arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    studies::FlightOutputStream out(dir);
+    r = flight::fly(
+        s.config, *aero, *atmosphere,
+        [&](double t) {
+          const double w = seconds_since(t1);
+          if (o.quiet || w - last < 2.0) return;
+          last = w;
+          std::fprintf(stderr, "spinfin fly: t = %.2f / %.2f s simulated, %.1f s wall\n", t, t_end, w);
+        },
+        [&out](std::span<const flight::TrajectoryRow> rows) { out.add(rows); });
+    summary = out.finish(r, s);
+  });
+  return summary;
+}
 
 void register_fly(CLI::App& app) {
   auto o = std::make_shared<FlyOptions>();
@@ -88,45 +129,7 @@ void register_fly(CLI::App& app) {
                   "all cores; the trajectory itself runs on one thread)")
       ->check(number_in(0, 1024, false, false, "thread count"));
   cmd->callback([o] {
-    const studies::FlightScenario s = studies::load_flight_scenario(o->scenario);
-    for (const std::string& w : studies::unusual_scenario_inputs(s))  // legal, but far from the checked cases
-      std::fprintf(stderr, "spinfin fly: warning: %s\n", w.c_str());
-    // The output folder before the flight, so a bad or busy --out costs nothing; held to the end.
-    const std::filesystem::path dir(o->out_dir);
-    const studies::OutputLock lock = studies::OutputLock::folder(dir);
-    if (!o->force) studies::require_flight_folder(dir, s);
-    const auto atmosphere = studies::make_atmosphere(s.atmosphere);
-    const auto t0 = Clock::now();
-    const auto aero = studies::make_aero(s, o->no_cache ? "" : (o->cache_dir.empty() ? default_cache_dir() : o->cache_dir), o->threads);
-    if (const auto* t = dynamic_cast<const vehicle::TableAero*>(aero.get())) {
-      auto origin = [](const vehicle::TableFile& f) {
-        return f.path.empty() ? std::string("in memory") : (f.reused ? "reused " : "built, saved ") + f.path;
-      };
-      std::fprintf(stderr, "spinfin fly: tables ready in %.2f s (body table %s; fin table %s)\n", seconds_since(t0),
-                   origin(t->body_table_file()).c_str(), origin(t->fin_table_file()).c_str());
-    }
-    const auto t1 = Clock::now();
-    double last = 0.0;
-    const double t_end = s.config.stop.max_time_s;
-    // trajectory.csv is formatted and written by the arena's other threads while the flight runs
-    // (FlightOutputStream: the same bytes on any thread count); both files replace the folder's
-    // together at the end.
-    flight::FlightResult r;
-    nlohmann::ordered_json summary;
-    tbb::task_arena arena(o->threads > 0 ? o->threads : tbb::task_arena::automatic);
-    arena.execute([&] {
-      studies::FlightOutputStream out(dir);
-      r = flight::fly(
-          s.config, *aero, *atmosphere,
-          [&](double t) {
-            const double w = seconds_since(t1);
-            if (w - last < 2.0) return;
-            last = w;
-            std::fprintf(stderr, "spinfin fly: t = %.2f / %.2f s simulated, %.1f s wall\n", t, t_end, w);
-          },
-          [&out](std::span<const flight::TrajectoryRow> rows) { out.add(rows); });
-      summary = out.finish(r, s);
-    });
+    const nlohmann::ordered_json summary = fly_scenario(studies::load_flight_scenario(o->scenario), *o);
     print_json(summary);
     std::fprintf(stderr, "%s\n", flight_answer_line(summary).c_str());
   });

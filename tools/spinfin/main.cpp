@@ -10,18 +10,10 @@
 namespace {
 
 // Every error of every command is printed here: one line on stderr (some CLI11 messages span
-// several), at most kMaxErrorLine characters however long the offending input was.
-constexpr std::size_t kMaxErrorLine = 1000;
-
+// several), at most 1000 characters however long the offending input was (error_line).
 void report(const std::string& message) {
   if (spinfin::cli::mpi_rank() != 0) return;  // in an MPI job every rank meets the same error: rank 0 says it
-  std::string line = message.substr(0, kMaxErrorLine + 1);
-  for (char& c : line)
-    if (c == '\n' || c == '\r') c = ' ';
-  if (message.size() > kMaxErrorLine)
-    line = line.substr(0, kMaxErrorLine) + "... (" + std::to_string(message.size() - kMaxErrorLine) + " more characters)";
-  while (!line.empty() && line.back() == ' ') line.pop_back();
-  std::cerr << "spinfin: error: " << line << '\n';
+  std::cerr << "spinfin: error: " << spinfin::cli::error_line(message) << '\n';
 }
 
 // Under mpirun, the commands that spread their work over the ranks; any other would run R times.
