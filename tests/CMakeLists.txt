@@ -28,3 +28,13 @@ add_dependencies(spinfin_tests spinfin_fuzz)
 add_test(NAME fuzz.readers_and_commands
          COMMAND spinfin_fuzz --seed 1 --inputs 3000 --commands 300 --work ${PROJECT_BINARY_DIR}/fuzz)
 set_tests_properties(fuzz.readers_and_commands PROPERTIES TIMEOUT 900)
+
+# The Python package's tests (tools/python/tests, pytest): every function against the CLI's
+# output, Ctrl-C and resume, a leak check; only where the module is built (not under sanitizers).
+if(SPINFIN_PYTHON_MODULE)
+  add_dependencies(spinfin_tests spinfin_python)
+  add_test(NAME python.pytest
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tools/python/tests)
+  set_tests_properties(python.pytest PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SPINFIN_EXE=$<TARGET_FILE:spinfin>;SPINFIN_SOURCE_DIR=${PROJECT_SOURCE_DIR};SPINFIN_TEST_EVALUATORS=1")
+endif()
