@@ -8,10 +8,11 @@
    configs/studies/lock-in-probability.json), and plots P(lock-in) with its 95 % interval.
 
 Run from anywhere after the README's first Quick-start command:  /usr/bin/python3 tools/python/examples/lock_in.py
-It writes lock-in-example.png (and the flight's and study's folders under results/python-example/).
+It writes results/python-example/lock-in-example.png beside the flight's and the study's folders.
 About a minute on 2 cores (the fin tables are built once, then reused from ~/.cache/spinfin).
 """
 import json
+import sys
 from pathlib import Path
 
 import matplotlib
@@ -24,6 +25,8 @@ import spinfin
 
 ROOT = Path(__file__).resolve().parents[3]
 OUT = ROOT / "results" / "python-example"
+sys.path.insert(0, str(ROOT / "tools" / "report"))
+from safe_output import save_figure  # noqa: E402 (the project's atomic, link-refusing figure writer)
 
 # 1. One flight: the trajectory as a DataFrame (the columns of trajectory.csv), the summary as a dict.
 flight = spinfin.fly(ROOT / "configs/scenarios/rvrtv-uncontrolled.json", out=OUT / "rvrtv", force=True)
@@ -61,5 +64,5 @@ for fins, rows in summary.groupby("fin_count"):
 ax_p.set(xlabel="fin cant, deg", ylabel="P(lock-in), 95 % interval", ylim=(-0.05, 1.05),
          title=f"{int(summary['inner_samples'].iloc[0])} asymmetry draws per design")
 ax_p.legend()
-fig.savefig("lock-in-example.png", dpi=120)
-print("wrote lock-in-example.png")
+save_figure(fig, OUT / "lock-in-example.png", dpi=120)
+print(f"wrote {OUT / 'lock-in-example.png'}")
