@@ -45,9 +45,10 @@ def main() -> int:
     with tempfile.TemporaryDirectory(prefix="spinfin-timing-") as tmp:
         tmp = Path(tmp)
         study = study_file(tmp)
-        fly_py, fly_cli, study_py, study_cli = [], [], [], []
+        fly_py, fly_frame, fly_cli, study_py, study_cli = [], [], [], [], []
         for i in range(args.repeat):
             fly_py.append(timed(lambda: spinfin.fly(SCENARIO, out=tmp / "fly-py", force=True, quiet=True)))
+            fly_frame.append(timed(lambda: spinfin.fly(SCENARIO, out=tmp / "fly-py", force=True, quiet=True).trajectory))
             fly_cli.append(timed(lambda: subprocess.run([EXE, "fly", str(SCENARIO), "--out", str(tmp / "fly-cli"), "--force"],
                                                         check=True, capture_output=True)))
             study_py.append(timed(lambda: spinfin.study(study, out=tmp / f"study-py-{i}", quiet=True)))
@@ -58,6 +59,8 @@ def main() -> int:
         print(f"load average {os.getloadavg()[0]:.1f}, {os.cpu_count()} cores, {args.repeat} runs each, medians:")
         print(f"fly   linear-reentry-demo  python {med(fly_py) * 1e3:7.1f} ms   cli process {med(fly_cli) * 1e3:7.1f} ms"
               f"   ratio {med(fly_py) / med(fly_cli):.3f}")
+        print(f"fly + .trajectory DataFrame    python {med(fly_frame) * 1e3:7.1f} ms"
+              f"   ratio {med(fly_frame) / med(fly_cli):.3f}")
         print(f"study dispersion x64       python {med(study_py):7.2f} s    cli process {med(study_cli):7.2f} s"
               f"    ratio {med(study_py) / med(study_cli):.3f}")
     return 0

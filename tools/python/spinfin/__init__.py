@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import errno
+import io
 import json
 import math
 import os
@@ -153,20 +154,46 @@ def _threads(threads: int) -> int:
 
 
 def _csv(path: Path) -> Optional[pd.DataFrame]:
-    # round_trip: each number is the double the file's shortest text stands for.
+    # round_trip: each number is the double the file's text stands for.
     return pd.read_csv(path, float_precision="round_trip") if path.is_file() else None
+
+
+def _bytes(path: Path) -> Optional[bytes]:
+    return path.read_bytes() if path.is_file() else None
 
 
 def _json(path: Path) -> Optional[dict]:
     return json.loads(path.read_text()) if path.is_file() else None
 
 
-@dataclasses.dataclass
+def _trajectory(data: bytes) -> pd.DataFrame:
+    """trajectory.csv's bytes as _csv would read them, parsed in C++ (a flight has 10^4 rows)."""
+    columns = _core.read_plain_csv(data)
+    if columns is None:
+        return pd.read_csv(io.BytesIO(data), float_precision="round_trip")
+    return pd.DataFrame(columns, copy=False)
+
+
 class Flight:
-    """One flight: trajectory.csv as a DataFrame, summary.json as a dict."""
-    summary: dict
-    trajectory: pd.DataFrame
-    folder: Optional[Path] = None  # None: flown into a temporary folder, since removed
+    """One flight: `summary` (summary.json as a dict), `trajectory` (trajectory.csv as a
+    DataFrame, parsed on first use: a flight's call costs the flight, not the parse), `folder`
+    (None: flown into a temporary folder, since removed)."""
+
+    def __init__(self, summary: dict, trajectory_csv: Optional[bytes], folder: Optional[Path] = None):
+        self.summary = summary
+        self.folder = folder
+        self._csv = trajectory_csv
+        self._frame: Optional[pd.DataFrame] = None
+
+    @property
+    def trajectory(self) -> Optional[pd.DataFrame]:
+        if self._frame is None and self._csv is not None:
+            self._frame = _trajectory(self._csv)
+            self._csv = None
+        return self._frame
+
+    def __repr__(self) -> str:
+        return f"Flight(summary={{... {len(self.summary)} keys}}, folder={self.folder!r})"
 
 
 @dataclasses.dataclass
@@ -196,7 +223,7 @@ class Optimization:
 
 
 def _read_flight(d: Path) -> Flight:
-    return Flight(summary=_json(d / "summary.json"), trajectory=_csv(d / "trajectory.csv"), folder=d)
+    return Flight(_json(d / "summary.json"), _bytes(d / "trajectory.csv"), d)
 
 
 def _read_study(d: Path) -> Study:
@@ -256,8 +283,7 @@ def fly(scenario: Input, out: Optional[Union[str, os.PathLike]] = None, *, cache
     with _Folder(out) as f:
         summary = json.loads(_core.fly(src, os.fspath(f.path), os.fspath(cache_dir) if cache_dir else "",
                                        no_cache, force, _threads(threads), quiet))
-        return Flight(summary=summary, trajectory=_csv(f.path / "trajectory.csv"),
-                      folder=None if f.temporary else f.path)
+        return Flight(summary, _bytes(f.path / "trajectory.csv"), None if f.temporary else f.path)
 
 
 def study(spec: Input, out: Optional[Union[str, os.PathLike]] = None, *, threads: int = 0, resume: bool = False,

@@ -30,12 +30,14 @@ def fins(*, vehicle: PathLike, mach: float, alpha: float, cant: Optional[float] 
          reynolds_per_m: Optional[float] = ...) -> dict[str, Any]:
     """Fin-set coefficients of a vehicle file at one condition (``spinfin fins``); angles in degrees."""
 
-@dataclasses.dataclass
 class Flight:
-    """One flight: trajectory.csv as a DataFrame, summary.json as a dict."""
+    """One flight: summary.json as a dict, trajectory.csv as a DataFrame (parsed on first use)."""
     summary: dict[str, Any]
-    trajectory: pd.DataFrame
-    folder: Optional[Path] = ...
+    folder: Optional[Path]
+    def __init__(self, summary: dict[str, Any], trajectory_csv: Optional[bytes], folder: Optional[Path] = ...) -> None: ...
+    @property
+    def trajectory(self) -> Optional[pd.DataFrame]:
+        """trajectory.csv as a DataFrame, each number the double its text stands for."""
 
 @dataclasses.dataclass
 class Study:

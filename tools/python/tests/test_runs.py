@@ -60,6 +60,9 @@ def test_fly_writes_the_cli_files_and_returns_them(tmp_path):
         assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
     assert flight.summary == json.loads(r.stdout)
     assert_frame_is_the_csv(flight.trajectory, tmp_path / "cli" / "trajectory.csv")
+    # The module parses trajectory.csv itself (speed): the very frame pandas reads, dtypes included.
+    pd.testing.assert_frame_equal(flight.trajectory, pd.read_csv(tmp_path / "cli" / "trajectory.csv",
+                                                                 float_precision="round_trip"), check_exact=True)
     assert {"time_s", "alpha_total_deg", "spin_hz", "critical_spin_rad_s"} <= set(flight.trajectory.columns)
     # A dict and a JSON string go through the same reader: the same flight, no folder left.
     for given in (short_scenario(), json.dumps(short_scenario())):
@@ -165,3 +168,17 @@ def test_open_refuses_what_is_not_an_output_folder(tmp_path):
         spinfin.open(tmp_path)
     with pytest.raises(FileNotFoundError):
         spinfin.open(tmp_path / "missing")
+
+
+def test_the_fast_csv_reader_types_columns_as_pandas_does(tmp_path):
+    # Integers, floats with gaps, all-empty, yes/no with and without gaps, text with gaps, exponents.
+    path = tmp_path / "t.csv"
+    path.write_text("n,x,e,b,bg,s,big\n"
+                    "0,0.1,,true,true,ok,1e300\n"
+                    "7,,,false,,error,-2.5e-310\n"
+                    "-3,3,,true,false,,0.30000000000000004\n")
+    fast = pd.DataFrame(spinfin._core.read_plain_csv(path.read_bytes()))
+    pd.testing.assert_frame_equal(fast, pd.read_csv(path, float_precision="round_trip"), check_exact=True)
+    quoted = tmp_path / "q.csv"
+    quoted.write_text('a,message\n1,"x, y"\n')
+    assert spinfin._core.read_plain_csv(quoted.read_bytes()) is None  # pandas reads quoted files
