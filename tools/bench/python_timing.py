@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""Wall time of a flight and of a study from Python (spinfin.fly / spinfin.study) against the same
-work by the spinfin executable, alternated run by run so that a loaded machine slows both alike
-(docs/performance.md, "From Python"). Medians of --repeat runs each.
+"""Wall time of a flight and of a study from Python against the same work in C++ (docs/performance.md,
+"From Python"): spinfin.fly in a loop against BM_FlyProcess's process_ms (spinfin_bench: the same
+scenario loaded, flown and written in process, in a loop), and spinfin.study against the spinfin
+executable, alternated run by run so that a loaded machine slows both alike. Medians.
 
   PYTHONPATH=build/python /usr/bin/python3 tools/bench/python_timing.py [--repeat 7]
 """
@@ -19,6 +20,7 @@ import spinfin
 
 ROOT = Path(__file__).resolve().parents[2]
 EXE = os.environ.get("SPINFIN_EXE", str(ROOT / "build" / "spinfin"))
+BENCH = os.environ.get("SPINFIN_BENCH", str(ROOT / "build" / "spinfin_bench"))
 SCENARIO = ROOT / "configs" / "scenarios" / "linear-reentry-demo.json"
 
 
@@ -45,24 +47,29 @@ def main() -> int:
     with tempfile.TemporaryDirectory(prefix="spinfin-timing-") as tmp:
         tmp = Path(tmp)
         study = study_file(tmp)
-        fly_py, fly_frame, fly_cli, study_py, study_cli = [], [], [], [], []
-        for i in range(args.repeat):
+        bench = subprocess.run([BENCH, "--benchmark_filter=BM_FlyProcess$", "--benchmark_repetitions=3",
+                                "--benchmark_format=json"], check=True, capture_output=True, text=True, cwd=ROOT / "build")
+        in_process = statistics.median(b["process_ms"] for b in json.loads(bench.stdout)["benchmarks"]
+                                       if b.get("run_type") == "iteration") / 1e3
+        fly_py, fly_frame, study_py, study_cli = [], [], [], []
+        for i in range(3 * args.repeat):  # a flight is short: more runs, in a loop as the benchmark's
             fly_py.append(timed(lambda: spinfin.fly(SCENARIO, out=tmp / "fly-py", force=True, quiet=True)))
+        for i in range(3 * args.repeat):
             fly_frame.append(timed(lambda: spinfin.fly(SCENARIO, out=tmp / "fly-py", force=True, quiet=True).trajectory))
-            fly_cli.append(timed(lambda: subprocess.run([EXE, "fly", str(SCENARIO), "--out", str(tmp / "fly-cli"), "--force"],
-                                                        check=True, capture_output=True)))
+        for i in range(args.repeat):
             study_py.append(timed(lambda: spinfin.study(study, out=tmp / f"study-py-{i}", quiet=True)))
             study_cli.append(timed(lambda: subprocess.run([EXE, "study", str(study), "--out", str(tmp / f"study-cli-{i}"),
                                                            "--quiet"], check=True, capture_output=True)))
+        subprocess.run([EXE, "fly", str(SCENARIO), "--out", str(tmp / "fly-cli")], check=True, capture_output=True)
         assert (tmp / "fly-py" / "trajectory.csv").read_bytes() == (tmp / "fly-cli" / "trajectory.csv").read_bytes()
         med = statistics.median
-        print(f"load average {os.getloadavg()[0]:.1f}, {os.cpu_count()} cores, {args.repeat} runs each, medians:")
-        print(f"fly   linear-reentry-demo  python {med(fly_py) * 1e3:7.1f} ms   cli process {med(fly_cli) * 1e3:7.1f} ms"
-              f"   ratio {med(fly_py) / med(fly_cli):.3f}")
-        print(f"fly + .trajectory DataFrame    python {med(fly_frame) * 1e3:7.1f} ms"
-              f"   ratio {med(fly_frame) / med(fly_cli):.3f}")
-        print(f"study dispersion x64       python {med(study_py):7.2f} s    cli process {med(study_cli):7.2f} s"
-              f"    ratio {med(study_py) / med(study_cli):.3f}")
+        print(f"load average {os.getloadavg()[0]:.1f}, {os.cpu_count()} cores, medians:")
+        print(f"fly linear-reentry-demo: spinfin.fly {med(fly_py) * 1e3:6.1f} ms, in process (BM_FlyProcess "
+              f"process_ms) {in_process * 1e3:6.1f} ms, ratio {med(fly_py) / in_process:.3f}")
+        print(f"fly + .trajectory (DataFrame of 12,001 x 31): {med(fly_frame) * 1e3:6.1f} ms, ratio "
+              f"{med(fly_frame) / in_process:.3f}")
+        print(f"study dispersion x 64: spinfin.study {med(study_py):5.2f} s, spinfin study (process) {med(study_cli):5.2f} s, "
+              f"ratio {med(study_py) / med(study_cli):.3f}")
     return 0
 
 
