@@ -21,7 +21,10 @@ python_dir="$(cd "$(dirname "$0")/.." && pwd)/build/python"
 site_dir=$(/usr/bin/python3 -c 'import site; print(site.getsitepackages()[0])')
 if [[ "$(cat "$site_dir/spinfin.pth" 2>/dev/null)" != "$python_dir" ]]; then
   if [[ $(id -u) -ne 0 ]]; then sudo=sudo; else sudo=; fi
-  $sudo mkdir -p "$site_dir"
-  echo "$python_dir" | $sudo tee "$site_dir/spinfin.pth" >/dev/null
-  echo "setup: $site_dir/spinfin.pth -> $python_dir (import spinfin)" >&2
+  # Not fatal: without the rights the package is still usable with PYTHONPATH=build/python.
+  if { $sudo mkdir -p "$site_dir" && echo "$python_dir" | $sudo tee "$site_dir/spinfin.pth" >/dev/null; } 2>/dev/null; then
+    echo "setup: $site_dir/spinfin.pth -> $python_dir (import spinfin)" >&2
+  else
+    echo "setup: note: cannot write $site_dir/spinfin.pth; use PYTHONPATH=$python_dir for import spinfin" >&2
+  fi
 fi
