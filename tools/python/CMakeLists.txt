@@ -2,7 +2,7 @@
 # package's .py/.pyi files, together in build/python/spinfin (importable with build/python on the
 # path; tools/setup.sh puts it there with a .pth file).
 set(SPINFIN_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/spinfin)
-pybind11_add_module(spinfin_python MODULE NO_EXTRAS core.cpp)
+pybind11_add_module(spinfin_python MODULE NO_EXTRAS core.cpp plain_csv.cpp)
 target_link_libraries(spinfin_python PRIVATE spinfin_commands)
 set_target_properties(spinfin_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${SPINFIN_PYTHON_DIR})
 
