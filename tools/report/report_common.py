@@ -1,0 +1,99 @@
+"""Pieces every `spinfin report DIR` page shares: counting statuses, the validity tables, the
+re-fly command of one sample, and the provenance section (versions, hashes, files with links)."""
+import datetime
+import os
+import shlex
+
+from html_page import Raw, esc, link, pairs, table
+
+MAX_WHERE_ROWS = 15
+
+
+def counts(values):
+    """{value: how many}, `ok` first, then by count."""
+    out = {}
+    for v in values:
+        out[v or "(empty)"] = out.get(v or "(empty)", 0) + 1
+    return dict(sorted(out.items(), key=lambda kv: (kv[0] != "ok", -kv[1], kv[0])))
+
+
+def not_ok_text(values):
+    c = counts(values)
+    return ", ".join(f"{n} {s}" for s, n in c.items() if s != "ok") or "none"
+
+
+def validity_tables(raw, status_column, validity_columns, group_by, label_of_row):
+    """The status column's counts, each X_status column's counts, and where the rows not ok lie:
+    grouped by `group_by` (parameters with few values), else listed one by one (label_of_row)."""
+    rows = len(raw[status_column]) if status_column in raw else 0
+    out = []
+    header = ["column", "rows", "ok", "not ok (by status)"]
+    body = []
+    for column in [status_column] + list(validity_columns):
+        if column not in raw:
+            continue
+        cells = raw[column]
+        ok = sum(1 for c in cells if c == "ok")
+        body.append([column, rows, ok, not_ok_text(cells)])
+    out.append(table(header, body))
+    flagged = [i for i in range(rows) if any(raw[c][i] != "ok" for c in [status_column] + list(validity_columns) if c in raw)]
+    if not flagged:
+        out.append("<p>Every row and every outcome was decided in valid flow.</p>\n")
+        return "".join(out)
+    messages = counts(raw["message"][i] for i in flagged) if "message" in raw else {}
+    if group_by and all(len(set(raw[p])) <= 12 for p in group_by):
+        groups = {}
+        for i in flagged:
+            key = tuple(raw[p][i] for p in group_by)
+            groups.setdefault(key, []).append(i)
+        totals = {}
+        for i in range(rows):
+            key = tuple(raw[p][i] for p in group_by)
+            totals[key] = totals.get(key, 0) + 1
+        ordered = sorted(groups.items(), key=lambda kv: -len(kv[1]))
+        body = [list(key) + [f"{len(idx)} of {totals[key]}",
+                             not_ok_text([raw[status_column][i] for i in idx])] for key, idx in ordered[:MAX_WHERE_ROWS]]
+        more = f" (the {MAX_WHERE_ROWS} with most shown of {len(ordered)})" if len(ordered) > MAX_WHERE_ROWS else ""
+        out.append(f"<h3>Where: rows with any status not ok, per design{esc(more)}</h3>\n")
+        out.append(table(list(group_by) + ["rows flagged", "row status"], body))
+    else:
+        body = [[i, raw[status_column][i], ", ".join(f"{c} {raw[c][i]}" for c in validity_columns if raw[c][i] != "ok"),
+                 label_of_row(i)] for i in flagged[:MAX_WHERE_ROWS]]
+        more = f" (first {MAX_WHERE_ROWS} of {len(flagged)})" if len(flagged) > MAX_WHERE_ROWS else ""
+        out.append(f"<h3>Where: rows with any status not ok{esc(more)}</h3>\n")
+        out.append(table(["row", "status", "outcomes not ok", "parameters"], body))
+    if messages:
+        top = list(messages.items())[:10]
+        out.append("<h3>Messages of the flagged rows</h3>\n" + table(["message", "rows"], top))
+    return "".join(out)
+
+
+def sample_command(folder, index):
+    out = os.path.join(folder, f"sample-{index}")
+    return f"spinfin sample {shlex.quote(folder)} --index {index} --out {shlex.quote(out)}"
+
+
+def provenance(folder, report_path, fields, command):
+    """fields: [(name, value)] recorded by spinfin in the folder; command: the one that wrote it,
+    as far as the folder tells. The files (with relative links) and when they were last written."""
+    rows = list(fields)
+    rows.append(["command that wrote the folder", command])
+    names = sorted(n for n in os.listdir(folder) if not n.endswith(".tmp") and
+                   os.path.isfile(os.path.join(folder, n)) and not n.endswith(".html"))
+    newest = max((os.path.getmtime(os.path.join(folder, n)) for n in names), default=None)
+    if newest is not None:
+        when = datetime.datetime.fromtimestamp(newest, datetime.timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC")
+        rows.append(["folder last written", when + " (the newest file's modification time)"])
+    rows.append(["machine, run time", "not recorded in the folder by this spinfin version"])
+    rows.append(["this report", f"spinfin report {shlex.quote(folder)}"])
+    here = os.path.dirname(os.path.abspath(report_path))
+    files = []
+    for n in names:
+        path = os.path.join(folder, n)
+        href = os.path.relpath(os.path.abspath(path), here)
+        files.append([link_cell(href, n), os.path.getsize(path)])
+    return pairs(rows) + "<h3>Files</h3>\n" + table(["file (relative link)", "bytes"], files)
+
+
+def link_cell(href, text):
+    return Raw(link(href, text))
