@@ -3,7 +3,8 @@
 set -euo pipefail
 packages=(build-essential cmake ninja-build libeigen3-dev libtbb-dev nlohmann-json3-dev
           libnlopt-cxx-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libboost-dev libpng-dev
-          python3 python3-matplotlib python3-numpy libopenmpi-dev openmpi-bin)
+          python3 python3-matplotlib python3-numpy libopenmpi-dev openmpi-bin
+          chromium)  # chromium: the test that opens `spinfin report DIR` pages headless
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -74,7 +74,8 @@ def pairs(items):
 
 
 def para(text, css=None):
-    return f'<p{f" class={chr(34)}{css}{chr(34)}" if css else ""}>{esc(text)}</p>\n'
+    attribute = f' class="{esc(css)}"' if css else ""
+    return f"<p{attribute}>{esc(text)}</p>\n"
 
 
 def code(text):

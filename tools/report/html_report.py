@@ -36,10 +36,16 @@ def main(argv):
     args = parser.parse_args(argv)
     if not os.path.isdir(args.folder):
         raise FolderError(f"DIR {args.folder}: no such folder; spinfin report takes {ACCEPTED}")
+    if os.path.exists(os.path.join(args.folder, "tradeoff.csv")) and \
+            not os.path.exists(os.path.join(args.folder, "history.csv")):
+        raise FolderError(f"DIR {args.folder}: a trade-curve folder (tradeoff.csv): report each target's optimization "
+                          f"folder, {os.path.join(args.folder, 'target-<t>')}; `spinfin plot {args.folder}` draws the curve")
     try:
         thing = open_folder(args.folder)
     except FolderError as e:
-        raise FolderError(f"DIR {args.folder}: {e}; spinfin report takes {ACCEPTED}") from None
+        if " holds no " in str(e):  # none of the kinds: say which are
+            raise FolderError(f"DIR {args.folder}: not an output folder; spinfin report takes {ACCEPTED}") from None
+        raise FolderError(f"DIR {args.folder}: {e}") from None  # a kind, but a file of it unreadable
     out = args.out or os.path.join(args.folder, "report.html")
     if os.path.splitext(out)[1].lower() not in (".html", ".htm"):
         raise FolderError(f"--out {out}: not an .html file (the report is one HTML page)")

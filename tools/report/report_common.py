@@ -41,31 +41,52 @@ def validity_tables(raw, status_column, validity_columns, group_by, label_of_row
         out.append("<p>Every row and every outcome was decided in valid flow.</p>\n")
         return "".join(out)
     messages = counts(raw["message"][i] for i in flagged) if "message" in raw else {}
-    if group_by and all(len(set(raw[p])) <= 12 for p in group_by):
-        groups = {}
-        for i in flagged:
-            key = tuple(raw[p][i] for p in group_by)
-            groups.setdefault(key, []).append(i)
-        totals = {}
-        for i in range(rows):
-            key = tuple(raw[p][i] for p in group_by)
-            totals[key] = totals.get(key, 0) + 1
-        ordered = sorted(groups.items(), key=lambda kv: -len(kv[1]))
-        body = [list(key) + [f"{len(idx)} of {totals[key]}",
-                             not_ok_text([raw[status_column][i] for i in idx])] for key, idx in ordered[:MAX_WHERE_ROWS]]
-        more = f" (the {MAX_WHERE_ROWS} with most shown of {len(ordered)})" if len(ordered) > MAX_WHERE_ROWS else ""
-        out.append(f"<h3>Where: rows with any status not ok, per design{esc(more)}</h3>\n")
-        out.append(table(list(group_by) + ["rows flagged", "row status"], body))
+    few = [p for p in group_by if 1 < len(set(raw[p])) <= 12]
+    combos = {tuple(raw[p][i] for p in few) for i in range(rows)} if few else set()
+    if few and rows >= 4 * len(combos):  # several rows per design (a nested study): per design
+        out.append(where_per_design(raw, status_column, few, flagged, rows))
+    elif few:  # one row per design: how the flags spread over each parameter's values
+        body = []
+        for p in few:
+            for value in sorted(set(raw[p]), key=sort_key):
+                of = sum(1 for i in range(rows) if raw[p][i] == value)
+                hit = [i for i in flagged if raw[p][i] == value]
+                body.append([p, value, f"{len(hit)} of {of}", not_ok_text([raw[status_column][i] for i in hit])])
+        out.append("<h3>Where: rows with any status not ok, per parameter value</h3>\n")
+        out.append(table(["parameter", "value", "rows flagged", "row status"], body))
     else:
         body = [[i, raw[status_column][i], ", ".join(f"{c} {raw[c][i]}" for c in validity_columns if raw[c][i] != "ok"),
                  label_of_row(i)] for i in flagged[:MAX_WHERE_ROWS]]
         more = f" (first {MAX_WHERE_ROWS} of {len(flagged)})" if len(flagged) > MAX_WHERE_ROWS else ""
         out.append(f"<h3>Where: rows with any status not ok{esc(more)}</h3>\n")
         out.append(table(["row", "status", "outcomes not ok", "parameters"], body))
+    messages = {m: n for m, n in messages.items() if n > 1}  # one-off messages say nothing a row list does not
     if messages:
         top = list(messages.items())[:10]
         out.append("<h3>Messages of the flagged rows</h3>\n" + table(["message", "rows"], top))
     return "".join(out)
+
+
+def where_per_design(raw, status_column, group_by, flagged, rows):
+    groups, totals = {}, {}
+    for i in range(rows):
+        key = tuple(raw[p][i] for p in group_by)
+        totals[key] = totals.get(key, 0) + 1
+    for i in flagged:
+        groups.setdefault(tuple(raw[p][i] for p in group_by), []).append(i)
+    ordered = sorted(groups.items(), key=lambda kv: -len(kv[1]))
+    body = [list(key) + [f"{len(idx)} of {totals[key]}", not_ok_text([raw[status_column][i] for i in idx])]
+            for key, idx in ordered[:MAX_WHERE_ROWS]]
+    more = f" (the {MAX_WHERE_ROWS} with most shown of {len(ordered)})" if len(ordered) > MAX_WHERE_ROWS else ""
+    return (f"<h3>Where: rows with any status not ok, per design{esc(more)}</h3>\n" +
+            table(list(group_by) + ["rows flagged", "row status"], body))
+
+
+def sort_key(text):
+    try:
+        return (0, float(text), text)
+    except ValueError:
+        return (1, 0.0, text)
 
 
 def sample_command(folder, index):

@@ -7,8 +7,8 @@ import json
 import math
 import os
 
-from html_page import Raw, code, esc, number, para, percent, table
-from report_common import provenance, sample_command, validity_tables
+from html_page import Raw, esc, number, para, percent, table
+from report_common import provenance, sample_command, sort_key, validity_tables
 from report_inputs import study_inputs
 from study_data import read_json
 
@@ -77,8 +77,7 @@ class StudyReport:
         true_rows = [i for i, t in enumerate(s.outcome_true(first)) if t]
         grid_like = [p for p in self.outer if len(s.table.distinct(p)) <= 12 and len(s.table.distinct(p)) > 1]
         if true_rows and grid_like:
-            where = "; ".join(f"{p} " + ", ".join(sorted(set(s.table.raw[p][i] for i in true_rows),
-                                                        key=lambda v: (float(v) if v.replace('.', '', 1).replace('-', '', 1).isdigit() else 0, v)))
+            where = "; ".join(f"{p} " + ", ".join(sorted({s.table.raw[p][i] for i in true_rows}, key=sort_key))
                               for p in grid_like)
             text += f" {first} occurs at {where}."
         elif not true_rows and s.outcomes:
@@ -98,7 +97,7 @@ class StudyReport:
         return (f"Over the {ok} of {s.table.rows} rows with status ok: " + "; ".join(texts) + ".") if texts else ""
 
     def nested_answer(self):
-        s, summary = self.study, self.study.summary
+        summary = self.study.summary
         t = summary.table
         names = summary.outcome_names
         if not names:
@@ -240,9 +239,10 @@ class StudyReport:
             values = [(v, i) for i, v in enumerate(s.table.num[margin]) if not math.isnan(v)]
             if values:
                 v, i = min(values)
+                index = s.table.raw["sample"][i] if "sample" in s.table.raw else str(i)
                 params = {p: s.table.raw[p][i] for p in s.parameters}
-                rows.append([f"worst (smallest {margin}, {number(v, 3)})", s.table.raw.get("sample", [i] * s.table.rows)[i],
-                             values_text(params), Raw(f"<code>{esc(sample_command(s.folder, s.table.raw.get('sample', [str(i)] * s.table.rows)[i]))}</code>")])
+                rows.append([f"worst (smallest {margin}, {number(v, 3)})", index, values_text(params),
+                             Raw(f"<code>{esc(sample_command(s.folder, index))}</code>")])
         if not rows:
             return ""
         return "<h3>Worst and most likely draws</h3>\n" + table(["draw", "sample", "values", "re-fly"], rows)
@@ -252,8 +252,20 @@ class StudyReport:
         s = self.study
         text = para(f"results.csv: {s.table.rows} rows. `status` is the row's validity (ok: every value decided in "
                     "the model's valid flow); each X_status column says whether outcome X was decided in valid flow.")
-        return text + validity_tables(s.table.raw, "status", s.validity_columns, self.outer,
-                                      lambda i: ", ".join(f"{p} {s.table.raw[p][i]}" for p in s.parameters))
+        text += validity_tables(s.table.raw, "status", s.validity_columns, self.outer,
+                                lambda i: ", ".join(f"{p} {s.table.raw[p][i]}" for p in s.parameters))
+        return text + (self.decided_per_design() if s.summary else "")
+
+    def decided_per_design(self):
+        """summary.csv's X_decided_not_ok: per design, how many draws answered X outside the model."""
+        t = self.study.summary.table
+        names = [o for o in self.study.summary.outcome_names if f"{o}_decided_not_ok" in t.raw]
+        if not names:
+            return ""
+        rows = [[t.num[p][i] if p in t.num else t.raw[p][i] for p in self.outer] +
+                [f"{t.raw[f'{o}_decided_not_ok'][i]} of {t.raw['inner_samples'][i]}" for o in names] for i in range(t.rows)]
+        return ("<h3>Outcomes decided outside the model, per design (summary.csv)</h3>\n" +
+                table(list(self.outer) + [f"{o} decided outside" for o in names], rows))
 
     def provenance(self, report_path):
         r = self.record

@@ -1,10 +1,12 @@
-// `spinfin report` and `spinfin plot`: figures drawn by the matplotlib scripts in tools/report/,
-// fed with numbers from this very executable (the scripts run spinfin subcommands).
+// `spinfin report` and `spinfin plot`: pages and figures drawn by the Python scripts in
+// tools/report/ (the paper's figures fed with numbers from this very executable, which the
+// scripts run; a folder's report and pictures from the folder's files).
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,13 +43,32 @@ std::string quoted(const std::string& s) {
 }  // namespace
 
 void register_report(CLI::App& app) {
-  auto out = std::make_shared<std::string>("results/paper");
+  auto dir = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
   auto quick = std::make_shared<bool>(false);
-  CLI::App* cmd = app.add_subcommand("report", "regenerate the paper's figures as PNG files");
-  cmd->add_option("--out", *out, "output folder (default results/paper)");
-  cmd->add_flag("--quick", *quick, "reduced resolution (fast; used by the tests)");
-  cmd->callback([out, quick] {
-    std::vector<std::string> args{"--spinfin", fs::canonical("/proc/self/exe").string(), "--out", *out};
+  auto paper = std::make_shared<bool>(false);
+  CLI::App* cmd = app.add_subcommand(
+      "report", "one self-contained HTML page of a study, optimization or flight folder (DIR/report.html); "
+                "without DIR (or with --paper) the paper's figures as PNG files");
+  cmd->add_option("DIR", *dir, "study, nested study, optimization or flight output folder");
+  cmd->add_option("--out", *out, "with DIR: the HTML file (default DIR/report.html); "
+                                 "paper figures: the output folder (default results/paper)");
+  cmd->add_flag("--paper", *paper, "the figures of Kryvoruka & Ashurst 1974 (what `spinfin report` does without DIR)");
+  cmd->add_flag("--quick", *quick, "paper figures at reduced resolution (fast; used by the tests)");
+  cmd->callback([dir, out, quick, paper] {
+    if (!dir->empty()) {
+      if (*paper) {
+        std::string message = "--paper: draws the paper's figures and takes no DIR (given: ";
+        message += *dir;
+        throw std::invalid_argument(message + ")");
+      }
+      if (*quick) throw std::invalid_argument("--quick: applies to the paper's figures (--paper), not to a report of DIR");
+      std::vector<std::string> args{*dir};
+      if (!out->empty()) args.insert(args.end(), {"--out", *out});
+      run_script("html_report.py", args);
+    }
+    std::vector<std::string> args{"--spinfin", fs::canonical("/proc/self/exe").string(), "--out",
+                                  out->empty() ? std::string("results/paper") : *out};
     if (*quick) args.push_back("--quick");
     run_script("report.py", args);
   });
