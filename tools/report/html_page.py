@@ -47,6 +47,8 @@ def percent(p, digits=3):
 
 
 def cell(value):
+    if isinstance(value, bool):
+        return f"<td>{'true' if value else 'false'}</td>"
     if isinstance(value, Raw):
         return f"<td>{value.markup}</td>"
     if isinstance(value, (int, float)) and not isinstance(value, bool):

@@ -22,7 +22,7 @@ def not_ok_text(values):
     return ", ".join(f"{n} {s}" for s, n in c.items() if s != "ok") or "none"
 
 
-def validity_tables(raw, status_column, validity_columns, group_by, label_of_row):
+def validity_tables(raw, status_column, validity_columns, group_by, label_of_row, where=True):
     """The status column's counts, each X_status column's counts, and where the rows not ok lie:
     grouped by `group_by` (parameters with few values), else listed one by one (label_of_row)."""
     rows = len(raw[status_column]) if status_column in raw else 0
@@ -39,6 +39,8 @@ def validity_tables(raw, status_column, validity_columns, group_by, label_of_row
     flagged = [i for i in range(rows) if any(raw[c][i] != "ok" for c in [status_column] + list(validity_columns) if c in raw)]
     if not flagged:
         out.append("<p>Every row and every outcome was decided in valid flow.</p>\n")
+        return "".join(out)
+    if not where:
         return "".join(out)
     messages = counts(raw["message"][i] for i in flagged) if "message" in raw else {}
     few = [p for p in group_by if 1 < len(set(raw[p])) <= 12]

@@ -163,12 +163,13 @@ class OptimizationReport:
         t = self.opt.table
         raw = t.raw
         if "status" in raw:
-            out.append(para(f"history.csv: {t.rows} evaluations."))
-            out.append(validity_tables(raw, "status", [], [], lambda i: f"evaluation {raw['evaluation'][i]}"))
+            out.append(para(f"history.csv: {t.rows} evaluations; an evaluation's status is not ok when one of its "
+                            "draws was flown outside the model somewhere."))
+            out.append(validity_tables(raw, "status", [], [], None, where=False))
         if "samples_not_ok" in t.num:
-            flagged = [(int(v), raw["evaluation"][i]) for i, v in enumerate(t.num["samples_not_ok"]) if v > 0]
-            out.append(para(f"Draws not ok within the evaluations: {sum(v for v, _ in flagged)} in {len(flagged)} of "
-                            f"{t.rows} evaluations" + (f" (evaluations {', '.join(e for _, e in flagged[:20])})" if flagged else "") + "."))
+            flagged = [v for v in t.num["samples_not_ok"] if v > 0]
+            out.append(para(f"Draws not ok within the evaluations: {number(sum(flagged))} draws over {len(flagged)} of "
+                            f"{t.rows} evaluations" + (f", at most {number(max(flagged))} in one" if flagged else "") + "."))
         if self.fresh is not None:
             columns = [h for h in self.fresh.header if h.endswith("_status") and h != "status"]
             params = [v.get("name") or v.get("path") for v in (self.spec.get("samples") or {}).get("parameters", [])]
