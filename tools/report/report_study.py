@@ -91,10 +91,16 @@ class StudyReport:
             values = [(v, i) for i, v in enumerate(s.table.num[o]) if not math.isnan(v) and s.ok[i]]
             if not values:
                 continue
-            lo, hi = min(values), max(values)
-            texts.append(f"{o} from {number(lo[0])} (row {lo[1]}) to {number(hi[0])} (row {hi[1]})")
+            (lo, i), (hi, j) = min(values), max(values)
+            texts.append(f"{o} from {number(lo)} at {self.where(i)} to {number(hi)} at {self.where(j)}")
         ok = sum(s.ok)
         return (f"Over the {ok} of {s.table.rows} rows with status ok: " + "; ".join(texts) + ".") if texts else ""
+
+    def where(self, row):
+        """A row's varied parameters in words (the row's index when none varies)."""
+        t = self.study.table
+        varied = [p for p in self.study.parameters if len(t.distinct(p)) > 1]
+        return ", ".join(f"{p} {t.raw[p][row]}" for p in varied) or f"row {row}"
 
     def nested_answer(self):
         summary = self.study.summary
