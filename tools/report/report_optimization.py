@@ -175,7 +175,8 @@ class OptimizationReport:
             params = [v.get("name") or v.get("path") for v in (self.spec.get("samples") or {}).get("parameters", [])]
             out.append(para(f"certificate-samples.csv: {self.fresh.rows} fresh flights."))
             out.append(validity_tables(self.fresh.raw, "status", columns, [], lambda i: ", ".join(
-                f"{p} {self.fresh.raw[p][i]}" for p in params if p in self.fresh.raw)))
+                f"{p} {number(self.fresh.num[p][i]) if p in self.fresh.num else self.fresh.raw[p][i]}"
+                for p in params if p in self.fresh.raw)))
         return "".join(out)
 
     def provenance(self, report_path):

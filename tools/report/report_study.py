@@ -246,7 +246,7 @@ class StudyReport:
             if values:
                 v, i = min(values)
                 index = s.table.raw["sample"][i] if "sample" in s.table.raw else str(i)
-                params = {p: s.table.raw[p][i] for p in s.parameters}
+                params = {p: s.table.num[p][i] if p in s.table.num else s.table.raw[p][i] for p in s.parameters}
                 rows.append([f"worst (smallest {margin}, {number(v, 3)})", index, values_text(params),
                              Raw(f"<code>{esc(sample_command(s.folder, index))}</code>")])
         if not rows:
@@ -259,7 +259,8 @@ class StudyReport:
         text = para(f"results.csv: {s.table.rows} rows. `status` is the row's validity (ok: every value decided in "
                     "the model's valid flow); each X_status column says whether outcome X was decided in valid flow.")
         text += validity_tables(s.table.raw, "status", s.validity_columns, self.outer,
-                                lambda i: ", ".join(f"{p} {s.table.raw[p][i]}" for p in s.parameters))
+                                lambda i: values_text({p: s.table.num[p][i] if p in s.table.num else s.table.raw[p][i]
+                                                       for p in s.parameters}))
         return text + (self.decided_per_design() if s.summary else "")
 
     def decided_per_design(self):
