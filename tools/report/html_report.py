@@ -32,7 +32,6 @@ def main(argv):
     parser = argparse.ArgumentParser(prog="spinfin report", description=__doc__.splitlines()[0])
     parser.add_argument("folder", metavar="DIR")
     parser.add_argument("--out", help="HTML file (default DIR/report.html)")
-    parser.add_argument("--dpi", type=int, default=None, help=argparse.SUPPRESS)  # smaller examples for docs/
     args = parser.parse_args(argv)
     if not os.path.isdir(args.folder):
         raise FolderError(f"DIR {args.folder}: no such folder; spinfin report takes {ACCEPTED}")
@@ -52,7 +51,7 @@ def main(argv):
     check_writable(out)  # a link or an unwritable folder is refused before anything is drawn
     report, kind = report_of(thing)
     import report_pictures
-    drawn = report_pictures.pictures(thing, args.dpi or report_pictures.REPORT_DPI)
+    drawn = report_pictures.pictures(thing)
     figures = "".join(picture(png, name, caption) for name, png, caption in drawn)
     title = f"spinfin report: {thing.name} ({kind})"
     text = page(title, report.sections(figures, out))
