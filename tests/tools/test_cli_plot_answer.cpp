@@ -67,12 +67,24 @@ void write_lock_in_grid(const PlotFolder& f) {
 
 TEST_F(PlotFolder, LockInGridDefaultsToHeatMapsOfTheLockInFraction) {
   write_lock_in_grid(*this);
-  // plot.png: lock_in over cant (4 values, x) x fin_count, facets trim x cg (4 panels, one row per
-  // cell); then alpha_divergence, then the numeric outputs.
-  expect_pngs(dir(), {dir() + "/plot.png", dir() + "/plot-alpha_divergence.png", dir() + "/plot-peak_alpha_deg.png",
-                      dir() + "/plot-lock_in_margin.png"},
+  // plot.png: the design (cant, 4 values, x; fin_count, y), each cell the fraction of its 4 flights
+  // over the asymmetries (trim x CG offset) that lock in; plot-asymmetries.png: one panel per
+  // asymmetry, one flight per cell; then alpha_divergence, then the numeric outputs.
+  expect_pngs(dir(), {dir() + "/plot.png", dir() + "/plot-asymmetries.png", dir() + "/plot-alpha_divergence.png",
+                      dir() + "/plot-peak_alpha_deg.png", dir() + "/plot-lock_in_margin.png"},
               {"case: lock-in-grid", "48 rows", "1 not ok: 1 outside_table"});
-  const PngImage png = read_png(dir_ / "plot.png");
+  const PngImage design = read_png(dir_ / "plot.png");
+  // Thresholds n (trim + cg) / 2 over the four asymmetries: cant 1 locks in on all 4 for every n,
+  // cant 8 on none; n = 2 at cant 2 on 3 of 4, n = 3 at cant 4 on 1 of 4, n = 4 at cant 4 on 3.
+  EXPECT_GT(pixels_of_colour(design, kLockedIn, 6), 4 * kCellPixels) << "five designs lock in on every asymmetry";
+  EXPECT_GT(pixels_of_colour(design, kNotLockedIn, 6), 3 * kCellPixels) << "four designs on none";
+  EXPECT_GE(flat_colours(design, kCellPixels), 4u) << "0, 1/4, 3/4 and 1";
+  EXPECT_LT(pixels_of_colour(design, kYes, 6), kCellPixels / 10) << "no cell in a yes/no colour: fractions";
+  EXPECT_NE(png_text(dir_ / "plot.png", "Description")
+                .find("each cell over all 4 combinations of trim angle (deg), cg offset y over d (the asymmetries)"),
+            std::string::npos)
+      << png_text(dir_ / "plot.png", "Description");
+  const PngImage png = read_png(dir_ / "plot-asymmetries.png");
   EXPECT_GT(pixels_of_colour(png, kYes, 6), 2 * kCellPixels) << "locked-in cells";
   EXPECT_GT(pixels_of_colour(png, kNo, 6), 2 * kCellPixels) << "cells without lock-in";
   EXPECT_EQ(pixels_of_colour(png, "#fffebe", 6), 0u) << "no in-between colour where each cell holds one row";
@@ -256,6 +268,39 @@ TEST_F(PlotFolder, NestedStudyDrawsTheProbabilityFromSummaryCsv) {
   const std::string chosen = out + "/chosen.png";
   expect_pngs(out + " --x threshold --y x_above --out " + chosen, {chosen},
               {"shaded: P(x_above) between x_above_probability_low"});
+}
+
+// A nested study's P(lock-in) cell says, where some of its lock-ins were decided outside the
+// model, how many of its flights decided it in valid flow (summary.csv lock_in_decided_ok of
+// lock_in_decided_ok + lock_in_decided_not_ok); a cell decided wholly in valid flow says nothing
+// more. Read off the figure's texts (tools/report/figure_facts.py).
+TEST_F(PlotFolder, NestedCellsSayHowManyOutcomesWereDecidedInValidFlow) {
+  write_study(R"({"name": "nested-valid", "kind": "trajectory", "parameters": [
+      {"path": "vehicle.fin_count", "values": [2, 3]}, {"path": "initial.cant_deg", "values": [1, 8]}],
+    "design": {"type": "grid", "inner": {"type": "monte_carlo", "samples": 4, "seed": 1, "parameters": [
+      {"path": "vehicle.trim_angle_deg", "distribution": {"type": "uniform", "min": 0, "max": 1}}]}}})");
+  std::string rows = "sample,outer_sample,inner_sample,fin_count,cant_deg,trim_angle_deg,lock_in,lock_in_status,status,message\n";
+  for (int k = 0; k < 16; ++k)
+    rows += std::to_string(k) + "," + std::to_string(k / 4) + "," + std::to_string(k % 4) + "," + (k < 8 ? "2" : "3") + "," +
+            (k % 8 < 4 ? "1" : "8") + ",0.5," + (k % 8 < 4 ? "true" : "false") + "," + (k == 1 ? "vacuum_limit" : "ok") +
+            ",ok,\n";
+  write("results.csv", rows);
+  write("summary.csv",
+        "outer_sample,fin_count,cant_deg,inner_samples,lock_in_count,lock_in_decided_ok,lock_in_decided_not_ok,"
+        "lock_in_probability,lock_in_probability_low,lock_in_probability_high\n"
+        "0,2,1,4,4,3,1,1,0.51,1\n1,2,8,4,0,4,0,0,0,0.49\n2,3,1,4,4,4,0,1,0.51,1\n3,3,8,4,0,4,0,0,0,0.49\n");
+  const CliResult r = run_command("/usr/bin/python3 " + source_path("tools/report/figure_facts.py") + " " + dir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto texts = nlohmann::json::parse(r.out)[0]["panels"][0]["texts"];
+  ASSERT_EQ(texts.size(), 4u) << r.out;
+  std::size_t with_validity = 0;
+  for (const auto& t : texts) {
+    const std::string text = t.get<std::string>();
+    if (text.find("valid") == std::string::npos) continue;
+    ++with_validity;
+    EXPECT_EQ(text, "1.00\n[0.51, 1.00]\n3 of 4 valid");
+  }
+  EXPECT_EQ(with_validity, 1u) << r.out;
 }
 
 TEST_F(PlotFolder, MonteCarloOutcomeFractionCarriesItsWilsonInterval) {
