@@ -227,8 +227,10 @@ TEST(CliReportHtml, StudyPageAnswersFromTheFolderAndEmbedsEveryPicture) {
   const std::string moved = slurp(elsewhere);
   EXPECT_THAT(moved, HasSubstr("<a href=\"../lip/results.csv\">results.csv</a>"));
   EXPECT_TRUE(fs::exists(elsewhere.parent_path() / "../lip/results.csv"));
-  ASSERT_EQ(run_cli("report " + f.study.string()).exit_code, 0);
-  EXPECT_EQ(slurp(out), page) << "not deterministic";
+  // Again on one core (the pictures are drawn on forked workers where there are more): the same bytes.
+  const CliResult one_core = run_command("taskset -c 0 " + std::string(SPINFIN_EXE) + " report " + f.study.string());
+  ASSERT_EQ(one_core.exit_code, 0) << one_core.err;
+  EXPECT_EQ(slurp(out), page) << "not the same bytes";
 }
 
 TEST(CliReportHtml, OptimizationPageStatesTheDesignAndItsCertificate) {

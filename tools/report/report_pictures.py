@@ -10,15 +10,37 @@ from study_data import Flight, Optimization
 REPORT_DPI = 80
 
 
+_JOB = None  # the figure job of drawn(), inherited by its forked workers
+
+
+def _draw(k):
+    return _JOB(k)
+
+
 def drawn(figures, caption_of, dpi):
-    """[(name, png bytes, caption)] of plot_study's [(name, draw, notes)]."""
-    out = []
-    for name, draw, notes in figures:
+    """[(name, png bytes, caption)] of plot_study's [(name, draw, notes)], drawn as `spinfin plot`
+    draws them: on up to 4 forked workers, each figure whole by one (the same bytes as in order)."""
+    global _JOB
+    # The figures share one list of notes, to which each draw() appends its own: each figure starts
+    # from the notes made before any drawing, so its caption is the same in whatever order, or
+    # process, the figures are drawn.
+    before = {id(notes): list(notes) for _, _, notes in figures}
+
+    def job(k):
+        name, draw, notes = figures[k]
+        notes[:] = before[id(notes)]
         fig = draw()
         png = figure_png(fig, dpi)
         plot_study.plt.close(fig)
-        out.append((name or "main", png, caption_of(notes)))
-    return out
+        return name or "main", png, caption_of(notes)
+
+    _JOB = job
+    workers = min(len(figures), plot_study.usable_cores(), 4)
+    if workers <= 1:
+        return [job(k) for k in range(len(figures))]
+    import multiprocessing
+    with multiprocessing.get_context("fork").Pool(workers) as pool:
+        return pool.map(_draw, range(len(figures)))
 
 
 def pictures(thing, dpi=REPORT_DPI):
