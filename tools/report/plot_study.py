@@ -273,8 +273,14 @@ def save_all(args, title, figures, caption_of):
     for path in paths:  # a link or an unwritable folder is refused before anything is drawn
         check_writable(path)
 
+    # The figures share one list of notes, to which each draw() appends its own: each figure starts
+    # from the notes made before any drawing, so its caption does not depend on which figures one
+    # worker drew before it (the same files on 1 core or 4).
+    before = {id(notes): list(notes) for _, _, notes in figures}
+
     def job(k):
         _, draw, notes = figures[k]
+        notes[:] = before[id(notes)]
         save(draw(), paths[k], title, caption_of(notes))
         return paths[k]
 
