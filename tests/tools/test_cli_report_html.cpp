@@ -4,7 +4,8 @@
 //  - the answer paragraph carries the folder's own counts and the certificate's numbers, the
 //    validity table the per-outcome status counts, one embedded PNG per picture `spinfin plot`
 //    draws, a relative link to each CSV that resolves from where the page was written;
-//  - a hostile study name is text, not markup; the same folder gives the same bytes;
+//  - a hostile study name is text, not markup; the same folder gives the same bytes, on one core
+//    too (the pictures are drawn on forked workers; `spinfin plot`'s files likewise);
 //  - a folder that is none of the kinds, --paper with DIR, a non-HTML --out: exit 2, nothing written;
 //  - headless Chromium opens both pages offline: no console message, no request outside the
 //    file (checked against a control page that makes both), a screenshot that is not blank.
@@ -204,6 +205,14 @@ TEST(CliReportHtml, StudyPageAnswersFromTheFolderAndEmbedsEveryPicture) {
   ASSERT_EQ(plot.exit_code, 0) << plot.err;
   const auto figures = lines_of(plot.out).size();
   EXPECT_GE(figures, 3u);
+  // (`spinfin plot` on one core writes the same files as on its forked workers: each caption its own.)
+  const CliResult plot_one_core = run_command("taskset -c 0 " + std::string(SPINFIN_EXE) + " plot " + f.study.string() +
+                                              " --out " + (f.root / "plot-one-core/plot.png"));
+  ASSERT_EQ(plot_one_core.exit_code, 0) << plot_one_core.err;
+  for (const auto& file : lines_of(plot.out)) {
+    const fs::path one = f.root.path() / "plot-one-core" / fs::path(file).filename();
+    EXPECT_EQ(slurp(one), slurp(file)) << one;
+  }
   const auto pngs = embedded_pngs(page, f.root.path());
   EXPECT_EQ(pngs.size(), figures);
   EXPECT_EQ(count_of(page, "<img "), static_cast<int>(figures));
