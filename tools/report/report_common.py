@@ -1,6 +1,7 @@
 """Pieces every `spinfin report DIR` page shares: counting statuses, the validity tables, the
 re-fly command of one sample, and the provenance section (versions, hashes, files with links)."""
 import datetime
+import json
 import os
 import shlex
 
@@ -100,14 +101,17 @@ def provenance(folder, report_path, fields, command):
     """fields: [(name, value)] recorded by spinfin in the folder; command: the one that wrote it,
     as far as the folder tells. The files (with relative links) and when they were last written."""
     rows = list(fields)
-    rows.append(["command that wrote the folder", command])
+    runs = recorded_runs(folder)
+    if not runs:
+        rows.append(["command that wrote the folder", command])
     names = sorted(n for n in os.listdir(folder) if not n.endswith(".tmp") and
                    os.path.isfile(os.path.join(folder, n)) and not n.endswith(".html"))
     newest = max((os.path.getmtime(os.path.join(folder, n)) for n in names), default=None)
     if newest is not None:
         when = datetime.datetime.fromtimestamp(newest, datetime.timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC")
         rows.append(["folder last written", when + " (the newest file's modification time)"])
-    rows.append(["machine, run time", "not recorded in the folder by this spinfin version"])
+    if not runs:
+        rows.append(["machine, run time", "not recorded (no provenance.json: a folder of an older spinfin)"])
     rows.append(["this report", f"spinfin report {shlex.quote(folder)}"])
     here = os.path.dirname(os.path.abspath(report_path))
     files = []
@@ -115,7 +119,24 @@ def provenance(folder, report_path, fields, command):
         path = os.path.join(folder, n)
         href = os.path.relpath(os.path.abspath(path), here)
         files.append([link_cell(href, n), os.path.getsize(path)])
-    return pairs(rows) + "<h3>Files</h3>\n" + table(["file (relative link)", "bytes"], files)
+    runs_html = ""
+    if runs:
+        runs_html = "<h3>Runs (provenance.json)</h3>\n" + table(
+            ["command", "started (UTC)", "finished (UTC)", "wall, s", "machine", "cores", "threads", "exit", "version"],
+            [[r.get("command", "—"), r.get("started_utc", "—"), r.get("finished_utc", "—"), r.get("wall_s", "—"),
+              r.get("host", "—"), r.get("cores", "—"), "all" if r.get("threads") == 0 else r.get("threads", "—"),
+              r.get("exit_code", "—"), r.get("spinfin_version", "—")] for r in runs])
+    return pairs(rows) + runs_html + "<h3>Files</h3>\n" + table(["file (relative link)", "bytes"], files)
+
+
+def recorded_runs(folder):
+    """provenance.json's runs (who wrote the folder, where, how long), [] without a readable one."""
+    try:
+        with open(os.path.join(folder, "provenance.json"), encoding="utf-8") as f:
+            runs = json.load(f).get("runs", [])
+    except (OSError, ValueError, AttributeError):
+        return []
+    return [r for r in runs if isinstance(r, dict)]
 
 
 def link_cell(href, text):

@@ -28,6 +28,7 @@
 #include "tools/spinfin/cli_common.hpp"
 #include "tools/spinfin/cli_options.hpp"
 #include "tools/spinfin/fly_run.hpp"
+#include "tools/spinfin/provenance.hpp"
 
 namespace spinfin::cli {
 
@@ -74,6 +75,7 @@ std::string flight_answer_line(const nlohmann::ordered_json& s) {
 }
 
 nlohmann::ordered_json fly_scenario(const studies::FlightScenario& s, const FlyRun& o) {
+  const RunRecord record("fly", o.threads);
   if (!o.quiet)
     for (const std::string& w : studies::unusual_scenario_inputs(s))  // legal, but far from the checked cases
       std::fprintf(stderr, "spinfin fly: warning: %s\n", w.c_str());
@@ -113,6 +115,7 @@ nlohmann::ordered_json fly_scenario(const studies::FlightScenario& s, const FlyR
         [&out](std::span<const flight::TrajectoryRow> rows) { out.add(rows); });
     summary = out.finish(r, s);
   });
+  record.write(dir);
   return summary;
 }
 

@@ -12,6 +12,7 @@
 #include "tools/spinfin/cli_common.hpp"
 #include "tools/spinfin/mpi_world.hpp"
 #include "tools/spinfin/cli_options.hpp"
+#include "tools/spinfin/provenance.hpp"
 
 namespace spinfin::cli {
 
@@ -40,6 +41,7 @@ void register_optimize(CLI::App& app) {
   add_quiet(cmd, o->quiet);
   cmd->callback([o] {
     // Everything is validated before the output folder is looked at or anything runs.
+    const RunRecord record("optimize", o->threads);
     const studies::OptimizationSpec spec = studies::load_optimization(o->file);
     if (studies::notices_enabled() && !o->quiet)
       for (const std::string& w : spec.warnings) std::fprintf(stderr, "spinfin optimize: warning: %s\n", w.c_str());
@@ -58,6 +60,8 @@ void register_optimize(CLI::App& app) {
     if (world) run.batches = batches.emplace(*world).runner();  // stopped when it goes out of scope
     auto progress = studies::make_stderr_optimize_progress(o->quiet);
     const studies::OptimizeSummary s = studies::run_optimization(spec, run, *progress);
+    const bool answered = s.feasible && !(s.certified && !*s.certified);
+    record.write(o->out_dir, answered ? 0 : 1);
     if (!o->quiet) {
       std::fprintf(stderr, "%s/best.json: %s, objective %.9g; %llu evaluations", o->out_dir.c_str(),
                    !s.feasible ? "no feasible design (the least infeasible one)"

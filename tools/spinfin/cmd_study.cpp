@@ -20,6 +20,7 @@
 #include "studies/spec/spec.hpp"
 #include "tools/spinfin/cli_common.hpp"
 #include "tools/spinfin/cli_options.hpp"
+#include "tools/spinfin/provenance.hpp"
 #include "tools/spinfin/mpi_world.hpp"
 
 namespace spinfin::cli {
@@ -61,6 +62,7 @@ void register_study(CLI::App& app) {
       ->check(number_in(0, 1e9, false, false, "MiB"));
   cmd->callback([o] {
     // Everything is validated before the output folder is looked at or anything runs.
+    const RunRecord record("study", o->threads);
     const studies::Study study = studies::load_study(o->study_file);
     if (studies::notices_enabled())
       for (const std::string& n : study.notices) std::fprintf(stderr, "spinfin study: note: %s\n", n.c_str());
@@ -80,6 +82,7 @@ void register_study(CLI::App& app) {
     auto progress = studies::make_stderr_progress(o->quiet || !reporting, outcomes);
     const studies::RunSummary s = world ? studies::run_study_distributed(study, run, *progress, *world)
                                         : studies::run_study(study, run, *progress);
+    if (reporting) record.write(o->out_dir);
     if (!o->quiet && reporting) {
       std::cerr << o->out_dir << "/results.csv: " << s.total << " rows";
       if (s.resumed) std::cerr << " (" << s.resumed << " from the earlier run)";
@@ -104,8 +107,10 @@ void register_merge(CLI::App& app) {
   as_dir(cmd->add_option("DIRS", o->dirs, "shard output folders (every shard i/N exactly once)"), true)->required();
   as_dir(cmd->add_option("--out", o->out_dir, "merged output folder"))->required();
   cmd->callback([o] {
+    const RunRecord record("merge", 0);
     std::vector<std::filesystem::path> dirs(o->dirs.begin(), o->dirs.end());
     const auto s = studies::merge_outputs(dirs, o->out_dir);
+    record.write(o->out_dir);
     std::cerr << o->out_dir << "/results.csv: " << s.rows << " rows from " << s.shards << " shards\n";
   });
 }

@@ -6,6 +6,7 @@
 #include "spinfin/version.hpp"
 #include "tools/spinfin/cli_common.hpp"
 #include "tools/spinfin/mpi_world.hpp"
+#include "tools/spinfin/provenance.hpp"
 
 namespace {
 
@@ -24,6 +25,7 @@ bool runs_distributed(int argc, char** argv) {
 
 int run(int argc, char** argv) {
   using namespace spinfin::cli;
+  set_command_line(argc, argv);  // for the output folders' provenance.json
   CLI::App app{"spinfin: will this fin set lock into roll resonance? Aerodynamics and flight dynamics of spin-finned re-entry vehicles", "spinfin"};
   app.set_version_flag("--version", std::string("spinfin ") + spinfin::kVersion);
   app.require_subcommand(1);
