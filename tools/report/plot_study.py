@@ -253,8 +253,11 @@ def main(argv):
 _JOB = None  # the figure job of save_all, inherited by its forked workers
 
 
+_STOP = None  # set when a figure failed: the workers draw no further figure
+
+
 def _draw_and_save(k):
-    return _JOB(k)
+    return None if _STOP.is_set() else _JOB(k)
 
 
 def usable_cores():
@@ -288,9 +291,20 @@ def save_all(args, title, figures, caption_of):
     workers = min(len(figures), usable_cores(), 4)
     if workers > 1:
         import multiprocessing
-        with multiprocessing.get_context("fork").Pool(workers) as pool:
-            done = pool.imap(_draw_and_save, range(len(figures)))
-            report(done, len(figures))
+        global _STOP
+        context = multiprocessing.get_context("fork")
+        _STOP = context.Event()
+        pool = context.Pool(workers)
+        try:
+            report(pool.imap(_draw_and_save, range(len(figures))), len(figures))
+        except BaseException:
+            # As a sequential run would: no figure after the first error, and every figure being
+            # written finishes or removes its temporary (never a worker killed mid-write).
+            _STOP.set()
+            raise
+        finally:
+            pool.close()
+            pool.join()
     else:
         report(map(job, range(len(figures))), len(figures))
 
