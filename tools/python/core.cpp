@@ -37,6 +37,7 @@
 #include "studies/spec/spec.hpp"
 #include "tools/spinfin/cli_common.hpp"
 #include "tools/spinfin/fly_run.hpp"
+#include "tools/spinfin/optimize_answer.hpp"
 #include "tools/python/plain_csv.hpp"
 
 namespace py = pybind11;
@@ -329,14 +330,7 @@ py::dict optimize(const Source& src, const std::string& out_dir, int threads, bo
     run_interruptibly([&] { s = studies::run_optimization(spec, run, *sink); }, cancel);
     if (callback && callback->error) std::rethrow_exception(callback->error);
     if (!quiet) {
-      std::fprintf(stderr, "%s/best.json: %s, objective %.9g; %llu evaluations", out_dir.c_str(),
-                   !s.feasible ? "no feasible design (the least infeasible one)"
-                   : !s.verdict.empty() ? s.verdict.c_str()
-                                        : "best feasible design",
-                   s.best_objective, static_cast<unsigned long long>(s.evaluations));
-      if (s.replayed) std::fprintf(stderr, " (%llu replayed from the earlier run)", static_cast<unsigned long long>(s.replayed));
-      std::fprintf(stderr, " in %.1f s\n", s.seconds);
-      for (const std::string& line : s.answer) std::fprintf(stderr, "%s\n", line.c_str());
+      cli::print_optimize_answer(out_dir, s);
     }
     py::dict d;
     d["evaluations"] = s.evaluations;

@@ -11,6 +11,7 @@
 #include "studies/spec/notice.hpp"
 #include "tools/spinfin/cli_common.hpp"
 #include "tools/spinfin/mpi_world.hpp"
+#include "tools/spinfin/optimize_answer.hpp"
 #include "tools/spinfin/cli_options.hpp"
 #include "tools/spinfin/provenance.hpp"
 
@@ -63,14 +64,7 @@ void register_optimize(CLI::App& app) {
     const bool answered = s.feasible && !(s.certified && !*s.certified);
     record.write(o->out_dir, answered ? 0 : 1);
     if (!o->quiet) {
-      std::fprintf(stderr, "%s/best.json: %s, objective %.9g; %llu evaluations", o->out_dir.c_str(),
-                   !s.feasible ? "no feasible design (the least infeasible one)"
-                   : !s.verdict.empty() ? s.verdict.c_str()
-                                        : "best feasible design",
-                   s.best_objective, static_cast<unsigned long long>(s.evaluations));
-      if (s.replayed) std::fprintf(stderr, " (%llu replayed from the earlier run)", static_cast<unsigned long long>(s.replayed));
-      std::fprintf(stderr, " in %.1f s\n", s.seconds);
-      for (const std::string& line : s.answer) std::fprintf(stderr, "%s\n", line.c_str());
+      print_optimize_answer(o->out_dir, s);
     }
     // No feasible design, or a chance-constrained design without its certificate: not an answer.
     if (!s.feasible || (s.certified && !*s.certified)) throw CLI::RuntimeError(1);
