@@ -26,8 +26,6 @@
 #include "engine/core/atomic_file.hpp"
 #include "studies/aggregate/outcome_trust.hpp"
 #include "studies/optimize/run_optimization.hpp"
-#include "studies/output/most_likely_draws.hpp"
-#include "studies/output/outcome_counts.hpp"
 #include "studies/run/progress.hpp"
 #include "studies/run/runner.hpp"
 #include "studies/scenario/flight_scenario.hpp"
@@ -37,7 +35,7 @@
 #include "studies/spec/spec.hpp"
 #include "tools/spinfin/cli_common.hpp"
 #include "tools/spinfin/fly_run.hpp"
-#include "tools/spinfin/optimize_answer.hpp"
+#include "tools/spinfin/run_answer.hpp"
 #include "tools/python/plain_csv.hpp"
 
 namespace py = pybind11;
@@ -281,20 +279,7 @@ py::dict study(const Source& src, const std::string& out_dir, int threads, bool 
       throw;
     }
     if (callback && callback->error) std::rethrow_exception(callback->error);
-    if (!quiet) {
-      std::fprintf(stderr, "%s/results.csv: %llu rows", out_dir.c_str(), static_cast<unsigned long long>(s.total));
-      if (s.resumed) std::fprintf(stderr, " (%llu from the earlier run)", static_cast<unsigned long long>(s.resumed));
-      if (s.not_ok)
-        std::fprintf(stderr, ", %llu%s", static_cast<unsigned long long>(s.not_ok),
-                     s.counts_outcomes ? " outcomes decided outside the model" : " with a status other than ok");
-      std::fprintf(stderr, "\n");
-      if (const std::string answer = studies::outcome_answer_line(st, out_dir); !answer.empty())
-        std::fprintf(stderr, "%s\n", answer.c_str());
-      if (studies::has_most_likely_draws(st) && !run.shard.sharded())
-        for (const std::string& line : studies::most_likely_draw_lines(
-                 studies::read_ordered_json_file(std::filesystem::path(out_dir) / studies::kMostLikelyDrawsFile, "")))
-          std::fprintf(stderr, "%s\n", line.c_str());
-    }
+    if (!quiet) cli::print_study_answer(out_dir, st, s, run.shard.sharded());
     py::dict d;
     d["rows"] = s.total;
     d["resumed"] = s.resumed;
@@ -329,9 +314,7 @@ py::dict optimize(const Source& src, const std::string& out_dir, int threads, bo
     studies::OptimizeSummary s;
     run_interruptibly([&] { s = studies::run_optimization(spec, run, *sink); }, cancel);
     if (callback && callback->error) std::rethrow_exception(callback->error);
-    if (!quiet) {
-      cli::print_optimize_answer(out_dir, s);
-    }
+    if (!quiet) cli::print_optimize_answer(out_dir, s);
     py::dict d;
     d["evaluations"] = s.evaluations;
     d["replayed"] = s.replayed;

@@ -17,7 +17,7 @@ import optimization_space
 from study_data import label
 
 MAX_VARIABLE_PANELS = 6
-INFEASIBLE = "#d62728"  # matplotlib C3
+INFEASIBLE = optimization_space.INFEASIBLE  # matplotlib C3, the same red in both panels
 
 
 def start_colour(k):

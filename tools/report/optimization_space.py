@@ -15,7 +15,7 @@ import numpy as np
 
 from study_data import label
 
-INFEASIBLE = "#d62728"
+INFEASIBLE = "#d62728"  # matplotlib C3 (optimization_figure.py marks infeasible evaluations with it too)
 FEASIBLE = "#1f77b4"
 
 

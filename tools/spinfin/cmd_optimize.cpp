@@ -11,7 +11,7 @@
 #include "studies/spec/notice.hpp"
 #include "tools/spinfin/cli_common.hpp"
 #include "tools/spinfin/mpi_world.hpp"
-#include "tools/spinfin/optimize_answer.hpp"
+#include "tools/spinfin/run_answer.hpp"
 #include "tools/spinfin/cli_options.hpp"
 #include "tools/spinfin/provenance.hpp"
 

@@ -9,18 +9,16 @@
 
 #include "studies/aggregate/outcome_trust.hpp"
 #include "studies/output/merge.hpp"
-#include "studies/output/most_likely_draws.hpp"
-#include "studies/output/outcome_counts.hpp"
 #include "studies/output/output_dir.hpp"
 #include "studies/run/distributed.hpp"
 #include "studies/run/progress.hpp"
 #include "studies/run/runner.hpp"
-#include "studies/spec/json_file.hpp"
 #include "studies/spec/notice.hpp"
 #include "studies/spec/spec.hpp"
 #include "tools/spinfin/cli_common.hpp"
 #include "tools/spinfin/cli_options.hpp"
 #include "tools/spinfin/provenance.hpp"
+#include "tools/spinfin/run_answer.hpp"
 #include "tools/spinfin/mpi_world.hpp"
 
 namespace spinfin::cli {
@@ -83,20 +81,7 @@ void register_study(CLI::App& app) {
     const studies::RunSummary s = world ? studies::run_study_distributed(study, run, *progress, *world)
                                         : studies::run_study(study, run, *progress);
     if (reporting) record.write(o->out_dir);
-    if (!o->quiet && reporting) {
-      std::cerr << o->out_dir << "/results.csv: " << s.total << " rows";
-      if (s.resumed) std::cerr << " (" << s.resumed << " from the earlier run)";
-      if (s.not_ok)
-        std::cerr << ", " << s.not_ok << (s.counts_outcomes ? " outcomes decided outside the model" : " with a status other than ok");
-      std::cerr << '\n';
-      // The answer in words: how often each outcome happened, and how much of it in valid flow.
-      if (const std::string answer = studies::outcome_answer_line(study, o->out_dir); !answer.empty())
-        std::cerr << answer << '\n';
-      if (studies::has_most_likely_draws(study) && !run.shard.sharded())
-        for (const std::string& line : studies::most_likely_draw_lines(studies::read_ordered_json_file(
-                 std::filesystem::path(o->out_dir) / studies::kMostLikelyDrawsFile, "")))
-          std::cerr << line << '\n';
-    }
+    if (!o->quiet && reporting) print_study_answer(o->out_dir, study, s, run.shard.sharded());
   });
 }
 
